@@ -36,6 +36,8 @@ pub struct Data {
     pub near_obstacles: Vec<crate::obstacles::NearObstacle>,
     /// Surface gap to the nearest obstacle at the end of the last step \[m\] (+inf: none).
     pub nearest_obstacle: Real,
+    /// The flow's phase at this step (see [`crate::flow::SinusoidRotor`]).
+    pub flow_phase: crate::flow::FlowPhase,
 
     // --- task ---
     /// Where this episode started \[m\].

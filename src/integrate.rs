@@ -8,16 +8,94 @@
 //! held through all stages and sub-steps; stages produce no records.
 
 use crate::data::Data;
-use crate::flow::FlowField;
+use crate::flow::{FlowField, SinusoidRotor};
 use crate::forces::{ContactState, DragLaw, ForceBreakdown};
 use crate::geometry::{WallCache, WallSample};
 use crate::math::{Real, Vec3};
 use crate::model::Model;
 use crate::obstacles::obstacle_force;
 
-/// RK4 tableau (classical): stage times c and weights b.
-const RK4_C: [Real; 4] = [0.0, 0.5, 0.5, 1.0];
-const RK4_B: [Real; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
+/// The drag at velocity `v` \[m/s\] in fluid moving at `u` \[m/s\] at `p` \[m\] (eq. 9 and the
+/// Stokes term, with the model's wall factor).
+#[inline(always)]
+fn drag_force(model: &Model, u: Vec3, p: &Vec3, v: &Vec3) -> Vec3 {
+    if model.local_wall_factor {
+        let k = crate::flow::haberman_sayre(model.radius / model.flow.local_radius(p));
+        let law = &model.drag_unconfined;
+        DragLaw {
+            quadratic: law.quadratic * k,
+            linear: law.linear * k,
+        }
+        .force(&(v - u))
+    } else {
+        model.drag.force(&(v - u))
+    }
+}
+
+/// The total force at an RK4 stage \[N\]: `fixed` (magnetic + weight) plus drag,
+/// electrostatic and contact, without the breakdown.
+#[inline(always)]
+fn stage_force(
+    model: &Model,
+    fixed: &Vec3,
+    u: Vec3,
+    p: &Vec3,
+    v: &Vec3,
+    contact: &ContactState,
+    wall: &WallSample,
+) -> Vec3 {
+    let gap = wall.gap(model.radius);
+    let mut f = fixed + drag_force(model, u, p, v) + model.electrostatic.force(gap, &wall.normal);
+    if gap < 0.0 {
+        f += wall.normal * model.contact.magnitude(-gap, contact);
+    }
+    f
+}
+
+/// What every RK4 stage of a step shares.
+struct Stage<'a> {
+    /// Magnetic + weight \[N\].
+    fixed: Vec3,
+    /// 1/m \[1/kg\].
+    inv_m: Real,
+    /// Exact wall distances within this reach \[m\].
+    reach: Real,
+    /// The obstacle model when bodies are near (else `None`).
+    obstacles: Option<&'a crate::obstacles::ObstacleModel>,
+    /// The logged step's start time \[s\].
+    t_start: Real,
+    /// The stage time \[s\].
+    t: Real,
+    /// The contact memory, frozen through the stages.
+    contact: ContactState,
+}
+
+/// The acceleration \[m/s²\] at an RK4 stage state (`ps`, `vs`) at time `ts` \[s\], with the
+/// fluid velocity `u` if already known.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn stage_acceleration(
+    model: &Model,
+    st: &Stage,
+    ps: &Vec3,
+    vs: &Vec3,
+    u: Option<Vec3>,
+    memo: &mut FluidMemo,
+    cache: &mut WallCache,
+    near: &[crate::obstacles::NearObstacle],
+) -> Vec3 {
+    let wall = model.anatomy.query_within(ps, st.reach, cache);
+    let u = match u {
+        Some(u) => u,
+        None => memo.velocity(model, ps, st.t),
+    };
+    let mut f = stage_force(model, &st.fixed, u, ps, vs, &st.contact, &wall);
+    // Obstacles (none: `None`, one predictable branch).
+    if let Some(o) = st.obstacles {
+        f += obstacle_force(&o.law, near, ps, st.t - st.t_start);
+    }
+    f * st.inv_m
+}
 
 /// Every force at one state, given the fluid velocity `u` \[m/s\] and the wall sample there.
 #[inline(always)]
@@ -32,17 +110,7 @@ pub fn forces_at(
 ) -> ForceBreakdown {
     let gap = wall.gap(model.radius);
     let magnetic = gradient * model.capacity;
-    let drag = if model.local_wall_factor {
-        let k = crate::flow::haberman_sayre(model.radius / model.flow.local_radius(p));
-        let law = &model.drag_unconfined;
-        DragLaw {
-            quadratic: law.quadratic * k,
-            linear: law.linear * k,
-        }
-        .force(&(v - u))
-    } else {
-        model.drag.force(&(v - u))
-    };
+    let drag = drag_force(model, u, p, v);
     let electrostatic = model.electrostatic.force(gap, &wall.normal);
     let contact = if gap < 0.0 {
         wall.normal * model.contact.magnitude(-gap, contact)
@@ -130,24 +198,52 @@ pub fn substeps(model: &Model, data: &Data) -> u32 {
     // Expected peak indentation: now, static under the push, or from the approach energy
     // (½ m v² = 0.4 K d^{5/2}).
     let d_now = (-f.gap).max(0.0);
-    let d_static = (push / k).powf(2.0 / 3.0);
-    let d_impact = (1.25 * m * approach * approach / k).powf(0.4);
+    // d_static = (F/K)^{2/3}; d_impact = X^{2/5}, X = 1.25 m v²/K, is the larger exactly when
+    // X > (F/K)^{5/3} = (F/K)·d_static, so the power is taken only then (rarely: impacts).
+    let y = push / k;
+    let cy = y.cbrt();
+    let d_static = cy * cy;
+    let x = 1.25 * m * approach * approach / k;
+    let d_peak_estimate = if x > y * d_static {
+        x.powf(0.4)
+    } else {
+        d_static
+    };
     // Stiffness: the local one on the current branch, or, for the coming peak, the top of
     // the unloading branch (the stiffest part of an impact).
-    let d_coming = d_static.max(d_impact).max(1e-9);
+    let d_coming = d_peak_estimate.max(1e-9);
     let unload_top = law.exponent * k * d_coming.sqrt() / (1.0 - law.set_ratio).max(0.05);
     let stiffness = law.stiffness_at(d_now, &data.contact).max(unload_top);
     let d_peak = d_now.max(d_coming);
     let omega = (stiffness / m).sqrt();
     let spec = &model.spec.integrator;
     let n_stab = (omega * dt / spec.stability).ceil();
-    let n_res = (vn.abs() * dt / (spec.resolution * d_peak)).ceil();
+    // Normal motion that changes an indentation: any while in contact, only the approach
+    // before it (a robot leaving the wall needs no resolution).
+    // The coarser in-contact bound holds while this step cannot reach the force's zero
+    // (the release at d_0 = set ratio × d_m), the other non-smooth end of the law.
+    let d_release = law.set_ratio * d_now.max(data.contact.max_indentation);
+    let (normal_speed, resolution) = if d_now <= 0.0 {
+        (approach, spec.resolution)
+    } else if d_now - d_release > 2.0 * vn.abs() * dt {
+        (vn.abs(), spec.contact_resolution)
+    } else {
+        (vn.abs(), spec.resolution)
+    };
+    let n_res = (normal_speed * dt / (resolution * d_peak)).ceil();
     n_stab.max(n_res).clamp(1.0, spec.max_substeps as Real) as u32
 }
 
 /// Advances `data` by one logged step with the applied `gradient` held, leaving
 /// `data.forces` evaluated at the new state. Returns the number of sub-steps.
-pub fn advance(model: &Model, data: &mut Data, gradient: &Vec3) -> u32 {
+/// `rotor`: the model's flow when it is the paper's uniform sinusoid (its stage velocities
+/// by rotation, see [`SinusoidRotor`]).
+pub fn advance(
+    model: &Model,
+    data: &mut Data,
+    gradient: &Vec3,
+    rotor: Option<&SinusoidRotor>,
+) -> u32 {
     let n = substeps(model, data);
     let h = model.dt / n as Real;
     let t0 = data.t;
@@ -156,10 +252,21 @@ pub fn advance(model: &Model, data: &mut Data, gradient: &Vec3) -> u32 {
     let mut k1 = data.forces.total - data.forces.magnetic + gradient * model.capacity;
     let inv_m = 1.0 / model.mass;
     let mut memo = FluidMemo::new(model);
+    // The paper's uniform sinusoid in free flight: the stage velocities by rotation.
+    let staged = match (rotor, n) {
+        (Some(r), 1) => Some(r.step_velocities(data.step, &mut data.flow_phase)),
+        _ => None,
+    };
     // Exact wall distances within two robot radii (contact and the strongest electrostatic
     // pull); farther, a mesh may answer from its cache (see `Anatomy::query_within`).
     let reach = 2.0 * model.radius;
     let t_end = (data.step + 1) as Real * model.dt;
+    // The forces that stay fixed through the step: magnetic (the action is held) and weight.
+    let fixed = gradient * model.capacity + model.weight;
+    let obstacles = model
+        .obstacles
+        .as_deref()
+        .filter(|_| !data.near_obstacles.is_empty());
     for i in 0..n {
         let t = t0 + i as Real * h;
         let t_next = if i + 1 == n {
@@ -167,33 +274,34 @@ pub fn advance(model: &Model, data: &mut Data, gradient: &Vec3) -> u32 {
         } else {
             t0 + (i + 1) as Real * h
         };
+        let half = 0.5 * h;
+        // The rotor's stage velocities, or the flow evaluated per stage (memoised per time
+        // instant when uniform).
+        let u_half = staged.map(|(u, _)| u);
+        let u_end = staged.map(|(_, u)| u);
+        let mut st = Stage {
+            fixed,
+            inv_m,
+            reach,
+            obstacles,
+            t_start: t_step,
+            t: t + half,
+            contact: data.contact,
+        };
         let (p, v) = (data.position, data.velocity);
-        let mut dp = Vec3::zeros();
-        let mut dv = Vec3::zeros();
-        let (mut kp, mut kv) = (v, k1 * inv_m);
-        for s in 0..4 {
-            if s > 0 {
-                let a = RK4_C[s] * h;
-                let ps = p + kp * a;
-                let vs = v + kv * a;
-                let wall = model.anatomy.query_within(&ps, reach, &mut data.wall_cache);
-                let ts = if s == 3 { t_next } else { t + a };
-                let u = memo.velocity(model, &ps, ts);
-                let fs = forces_at(model, u, &ps, &vs, gradient, &data.contact, &wall);
-                kp = vs;
-                kv = fs.total * inv_m;
-                // Obstacles (none: an empty slice, one predictable branch).
-                if !data.near_obstacles.is_empty()
-                    && let Some(o) = &model.obstacles
-                {
-                    kv += obstacle_force(&o.law, &data.near_obstacles, &ps, ts - t_step) * inv_m;
-                }
-            }
-            dp += kp * RK4_B[s];
-            dv += kv * RK4_B[s];
-        }
-        data.position = p + dp * h;
-        data.velocity = v + dv * h;
+        let a1 = k1 * inv_m;
+        let (p2, v2) = (p + v * half, v + a1 * half);
+        let near = &data.near_obstacles;
+        let cache = &mut data.wall_cache;
+        let a2 = stage_acceleration(model, &st, &p2, &v2, u_half, &mut memo, cache, near);
+        let (p3, v3) = (p + v2 * half, v + a2 * half);
+        let a3 = stage_acceleration(model, &st, &p3, &v3, u_half, &mut memo, cache, near);
+        let (p4, v4) = (p + v3 * h, v + a3 * h);
+        st.t = t_next;
+        let a4 = stage_acceleration(model, &st, &p4, &v4, u_end, &mut memo, cache, near);
+        let w = h / 6.0;
+        data.position = p + (v + (v2 + v3) * 2.0 + v4) * w;
+        data.velocity = v + (a1 + (a2 + a3) * 2.0 + a4) * w;
         // Commit the contact memory at the new state, then evaluate there (k1 of the next
         // sub-step, and the breakdown of the record after the last).
         let wall = model
@@ -202,7 +310,10 @@ pub fn advance(model: &Model, data: &mut Data, gradient: &Vec3) -> u32 {
         model
             .contact
             .commit(-wall.gap(model.radius), &mut data.contact);
-        let u = memo.velocity(model, &data.position, t_next);
+        let u = match staged {
+            Some((_, u_end)) => u_end,
+            None => memo.velocity(model, &data.position, t_next),
+        };
         data.forces = forces_at(
             model,
             u,

@@ -5,6 +5,7 @@ use std::sync::Arc;
 use crate::control::Observation;
 use crate::data::Data;
 use crate::error::{SpecError, StepError};
+use crate::flow::SinusoidRotor;
 use crate::forces::{ContactState, ForceBreakdown};
 use crate::geometry::WallCache;
 use crate::integrate;
@@ -17,7 +18,7 @@ use crate::spec::Spec;
 const MAX_SPEED: Real = 1e3;
 
 /// What one step produced (owned, `Copy`).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StepOutcome {
     /// Index of this step (0-based).
     pub step: u64,
@@ -58,6 +59,11 @@ pub struct Simulation {
     data: Data,
     /// The rapier bodies (`None` without obstacles: nothing of them is on the hot path).
     obstacles: Option<ObstacleWorld>,
+    /// The outcome of the last step (written in place: no copy per step).
+    last: StepOutcome,
+    /// The paper's flow advanced by rotation (built from the model's flow when this
+    /// simulation is made; `None` for every other flow).
+    rotor: Option<SinusoidRotor>,
 }
 
 impl Simulation {
@@ -69,9 +75,11 @@ impl Simulation {
     /// A simulation over an already compiled (possibly shared) model, reset with seed 0.
     pub fn from_model(model: Arc<Model>) -> Self {
         let mut sim = Self {
-            model,
             data: Data::default(),
             obstacles: None,
+            last: StepOutcome::default(),
+            rotor: SinusoidRotor::new(&model.flow, model.dt),
+            model,
         };
         sim.reset(0);
         sim
@@ -193,18 +201,36 @@ impl Simulation {
     /// Advances one logged step of `dt` with the commanded gradient `command` \[T/m\] held
     /// (the levitation gradient is added if on, then each component saturated).
     pub fn step(&mut self, command: Vec3) -> Result<StepOutcome, StepError> {
+        self.step_ref(command).copied()
+    }
+
+    /// Like [`Simulation::step`], returning the outcome by reference (what the episode loop
+    /// uses: no copy of the record per step).
+    pub fn step_ref(&mut self, command: Vec3) -> Result<&StepOutcome, StepError> {
         let applied = self.model.applied_gradient(&command);
-        self.step_with(command, applied)
+        self.step_with(command, applied)?;
+        Ok(&self.last)
     }
 
     /// Like [`Simulation::step`], but `gradient` \[T/m\] is the applied gradient itself
     /// (only saturated; no levitation added), e.g. to replay a recorded dataset exactly.
     pub fn step_applied(&mut self, gradient: Vec3) -> Result<StepOutcome, StepError> {
-        let applied = crate::forces::saturate(&gradient, self.model.max_gradient);
-        self.step_with(gradient, applied)
+        self.step_applied_ref(gradient).copied()
     }
 
-    fn step_with(&mut self, command: Vec3, gradient: Vec3) -> Result<StepOutcome, StepError> {
+    /// Like [`Simulation::step_applied`], returning the outcome by reference.
+    pub fn step_applied_ref(&mut self, gradient: Vec3) -> Result<&StepOutcome, StepError> {
+        let applied = crate::forces::saturate(&gradient, self.model.max_gradient);
+        self.step_with(gradient, applied)?;
+        Ok(&self.last)
+    }
+
+    /// The outcome of the last step (all zero before the first).
+    pub fn last_outcome(&self) -> &StepOutcome {
+        &self.last
+    }
+
+    fn step_with(&mut self, command: Vec3, gradient: Vec3) -> Result<(), StepError> {
         if self.done() {
             return Err(StepError::EpisodeOver);
         }
@@ -228,7 +254,7 @@ impl Simulation {
             d.forces.total += f - d.forces.obstacle;
             d.forces.obstacle = f;
         }
-        let substeps = integrate::advance(m, d, &gradient);
+        let substeps = integrate::advance(m, d, &gradient, self.rotor.as_ref());
         d.command = command;
         d.gradient = gradient;
         d.step += 1;
@@ -277,7 +303,7 @@ impl Simulation {
         if reached {
             d.time_to_target = Some(d.t);
         }
-        Ok(StepOutcome {
+        self.last = StepOutcome {
             step: d.step - 1,
             t: d.t,
             position: d.position,
@@ -293,7 +319,8 @@ impl Simulation {
             forces: d.forces,
             substeps,
             nearest_obstacle: d.nearest_obstacle,
-        })
+        };
+        Ok(())
     }
 
     fn failure(&self, what: String) -> StepError {

@@ -277,8 +277,12 @@ pub struct IntegratorSpec {
     /// stable below ≈ 2.8.
     pub stability: f64,
     /// Largest change of indentation per sub-step, as a fraction of the expected peak
-    /// indentation \[-\] (accuracy of impacts).
+    /// indentation \[-\], for the sub-steps of a step that starts out of contact and
+    /// approaching (the non-smooth onset of an impact).
     pub resolution: f64,
+    /// The same bound for a step that starts in contact (loading, unloading, ringing on the
+    /// wall, where the force law is smooth away from its ends) \[-\].
+    pub contact_resolution: f64,
     /// Most sub-steps per logged step.
     pub max_substeps: u32,
 }
@@ -289,6 +293,7 @@ impl Default for IntegratorSpec {
             dt: 2e-4,
             stability: 2.0,
             resolution: 0.01,
+            contact_resolution: 0.05,
             max_substeps: 2000,
         }
     }
@@ -458,6 +463,16 @@ impl Spec {
             return Err(SpecError::invalid(
                 "integrator.resolution",
                 i.resolution,
+                "must be in (0, 1]",
+            ));
+        }
+        if !(i.contact_resolution.is_finite()
+            && i.contact_resolution > 0.0
+            && i.contact_resolution <= 1.0)
+        {
+            return Err(SpecError::invalid(
+                "integrator.contact_resolution",
+                i.contact_resolution,
                 "must be in (0, 1]",
             ));
         }

@@ -116,7 +116,12 @@ impl ContactLaw {
         let d0 = dm * self.set_ratio;
         let span = (dm - d0).max(1e-18);
         let ratio = ((d - d0) / span).max(0.0);
-        self.exponent * state.max_force / span * ratio.powf(self.exponent - 1.0)
+        let slope = if (self.exponent - 1.5).abs() < 1e-12 {
+            ratio.sqrt()
+        } else {
+            ratio.powf(self.exponent - 1.0)
+        };
+        self.exponent * state.max_force / span * slope
     }
 
     /// Updates the memory after a (sub)step ends at indentation `d` \[m\].

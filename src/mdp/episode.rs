@@ -31,11 +31,11 @@ pub fn run_episode(
     loop {
         let action = controller.act(&obs);
         let out = if direct {
-            sim.step_applied(action)?
+            sim.step_applied_ref(action)?
         } else {
-            sim.step(action)?
+            sim.step_ref(action)?
         };
-        sink.record(&out)?;
+        sink.record(out)?;
         if out.terminated || out.truncated {
             break;
         }
