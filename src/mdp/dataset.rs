@@ -44,6 +44,10 @@ pub struct DatasetWriter<W: Write> {
     obstacles: bool,
     line: Vec<u8>,
     fmt: zmij::Buffer,
+    /// The gradient columns of the last row (bits) and their text: actions are held for many
+    /// steps, so they are formatted only when they change.
+    gradient_bits: [u64; 3],
+    gradient_text: Vec<u8>,
 }
 
 impl<W: Write> DatasetWriter<W> {
@@ -72,6 +76,8 @@ impl<W: Write> DatasetWriter<W> {
             obstacles,
             line: Vec::with_capacity(CHUNK + 4096),
             fmt: zmij::Buffer::new(),
+            gradient_bits: [u64::MAX; 3],
+            gradient_text: Vec::with_capacity(96),
         })
     }
 
@@ -109,13 +115,22 @@ impl<W: Write> RecordSink for DatasetWriter<W> {
             v.y,
             v.z,
             o.forces.fluid_velocity.norm(),
-            g.x,
-            g.y,
-            g.z,
-            o.reward,
         ] {
             self.num(x);
         }
+        let bits = [g.x.to_bits(), g.y.to_bits(), g.z.to_bits()];
+        if bits != self.gradient_bits {
+            let start = self.line.len();
+            for x in [g.x, g.y, g.z] {
+                self.num(x);
+            }
+            self.gradient_text.clear();
+            self.gradient_text.extend_from_slice(&self.line[start..]);
+            self.gradient_bits = bits;
+        } else {
+            self.line.extend_from_slice(&self.gradient_text);
+        }
+        self.num(o.reward);
         if self.extended {
             let f = &o.forces;
             for x in [
