@@ -199,6 +199,31 @@ fn interrupted_and_resumed_equals_uninterrupted() {
     assert_same_tree(&d.join("full"), &d.join("part"));
 }
 
+/// Episode files are renamed into place without one fsync each (the runner syncs the file
+/// system once at the end), so a machine crash could leave a renamed but empty `dataset.csv`
+/// beside its summary: resume must treat such an episode as not done and run it again.
+#[test]
+fn an_episode_whose_dataset_is_empty_is_run_again_on_resume() {
+    let dir = setup(BATCH);
+    let d = dir.path();
+    ok(d, &["batch", "b.toml", "--out", "full", "--jobs", "2"]);
+    ok(d, &["batch", "b.toml", "--out", "crashed", "--jobs", "2"]);
+    let episodes: Vec<PathBuf> = fs::read_dir(d.join("crashed/episodes"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    assert_eq!(episodes.len(), 16);
+    let victim = episodes.iter().min().unwrap();
+    fs::write(victim.join("dataset.csv"), b"").unwrap();
+    ok(d, &["batch", "b.toml", "--out", "crashed", "--resume"]);
+    let t: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(d.join("crashed/timings.json")).unwrap()).unwrap();
+    let runs = t["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 2);
+    assert_eq!(runs[1]["episodes_run"], 1, "{}", runs[1]);
+    assert_same_tree(&d.join("full"), &d.join("crashed"));
+}
+
 #[test]
 fn bad_batch_files_are_refused_before_anything_runs() {
     let base =

@@ -45,7 +45,9 @@ impl<S: RecordSink> RecordSink for Abortable<'_, S> {
 /// Runs one episode of `model` (its controller built from the spec) with `seed` into `dir`.
 ///
 /// Files are written atomically in the order `spec.toml`, `dataset.csv`, `summary.json`, so a
-/// complete `summary.json` means a complete folder. The summary's timing fields
+/// complete `summary.json` means a complete folder. They are not synced one by one (three
+/// fsyncs per episode would serialise the jobs on the disk): the runner syncs the file system
+/// when the batch stops, and the resume scan rejects an empty `dataset.csv`. The summary's timing fields
 /// (`wall_time_s`, `steps_per_second`, `real_time_factor`) are written as 0 so that folders
 /// are byte-reproducible; the real figures are returned. When `abort` is raised mid-episode the
 /// episode is abandoned (an `Interrupted` I/O error) and no `dataset.csv` or summary appears.
@@ -59,7 +61,7 @@ pub fn write_episode(
     abort: &AtomicBool,
 ) -> Result<(Summary, EpisodeTiming), RunError> {
     std::fs::create_dir_all(dir)?;
-    AtomicFile::write_all(&dir.join("spec.toml"), spec_toml.as_bytes())?;
+    AtomicFile::write_all_unsynced(&dir.join("spec.toml"), spec_toml.as_bytes())?;
     let mut controller = model
         .spec
         .controller
@@ -73,13 +75,13 @@ pub fn write_episode(
         count: 0,
     };
     let result = run_episode(&mut sim, controller.as_mut(), seed, &mut sink)?;
-    sink.inner.into_inner()?.commit()?;
+    sink.inner.into_inner()?.commit_unsynced()?;
     let mut summary = Summary::of(&sim, &result, scenario, extended);
     summary.wall_time_s = 0.0;
     summary.steps_per_second = 0.0;
     summary.real_time_factor = 0.0;
     let json = serde_json::to_string_pretty(&summary).map_err(std::io::Error::other)? + "\n";
-    AtomicFile::write_all(&dir.join("summary.json"), json.as_bytes())?;
+    AtomicFile::write_all_unsynced(&dir.join("summary.json"), json.as_bytes())?;
     Ok((
         summary,
         EpisodeTiming {

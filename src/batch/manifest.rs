@@ -214,8 +214,23 @@ pub struct Manifest {
 
 /// The episode's summary, if its folder is complete (summary.json is written last).
 pub fn read_summary(dir: &Path) -> Option<Summary> {
+    // A machine crash before the batch's final sync can leave renamed but empty files: such an
+    // episode is not done (a dataset always ends with a newline).
+    if !ends_with_newline(&dir.join("dataset.csv")) {
+        return None;
+    }
     let text = std::fs::read_to_string(dir.join("summary.json")).ok()?;
     serde_json::from_str(&text).ok()
+}
+
+/// Whether the file exists, is not empty and its last byte is a newline.
+fn ends_with_newline(path: &Path) -> bool {
+    use std::io::{Read, Seek, SeekFrom};
+    let Ok(mut f) = std::fs::File::open(path) else {
+        return false;
+    };
+    let mut last = [0u8; 1];
+    f.seek(SeekFrom::End(-1)).is_ok() && f.read_exact(&mut last).is_ok() && last[0] == b'\n'
 }
 
 /// The episode's failure message, if it failed.

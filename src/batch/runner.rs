@@ -184,7 +184,7 @@ pub fn run_batch(
                     let json = serde_json::json!({ "error": err.to_string() });
                     let text = serde_json::to_string_pretty(&json).expect("json") + "\n";
                     let path = dir.join("error.json");
-                    if let Err(io) = AtomicFile::write_all(&path, text.as_bytes()) {
+                    if let Err(io) = AtomicFile::write_all_unsynced(&path, text.as_bytes()) {
                         lock(&io_errors).push(BatchError::io(path, io));
                     }
                     progress.episode_done(0);
@@ -196,6 +196,8 @@ pub fn run_batch(
     });
     let wall = clock.elapsed().as_secs_f64();
     progress.finish();
+    // The episodes' files were renamed into place unsynced: make them durable at once.
+    crate::mdp::sync_filesystem(out).map_err(|e| BatchError::io(out, e))?;
 
     let manifest = Manifest::scan(&plan.header, opts.shard, &selection, out);
     manifest.write(&manifest_path)?;

@@ -44,11 +44,34 @@ impl AtomicFile {
         &self.path
     }
 
-    /// Flushes, syncs and renames to the final path.
-    pub fn commit(mut self) -> io::Result<()> {
+    /// Flushes, syncs (the data is on disk before the name appears) and renames to the final
+    /// path.
+    pub fn commit(self) -> io::Result<()> {
+        self.finish(true)
+    }
+
+    /// Flushes and renames without syncing: the file still appears whole or not at all to
+    /// every process, also when the writer is killed (the kernel holds the written data), but
+    /// a crash of the machine itself may leave it empty. For the many small files of a
+    /// batch, whose runner syncs the file system once at the end ([`sync_filesystem`]) and
+    /// whose resume check rejects empty datasets.
+    pub fn commit_unsynced(self) -> io::Result<()> {
+        self.finish(false)
+    }
+
+    /// [`AtomicFile::write_all`] with [`AtomicFile::commit_unsynced`].
+    pub fn write_all_unsynced(path: &Path, bytes: &[u8]) -> io::Result<()> {
+        let mut f = Self::create(path)?;
+        f.write_all(bytes)?;
+        f.commit_unsynced()
+    }
+
+    fn finish(mut self, sync: bool) -> io::Result<()> {
         let writer = self.writer.take().expect("not yet committed");
         let file = writer.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all()?;
+        if sync {
+            file.sync_all()?;
+        }
         drop(file);
         std::fs::rename(&self.tmp, &self.path)
     }
@@ -79,4 +102,27 @@ impl Drop for AtomicFile {
             let _ = std::fs::remove_file(&self.tmp);
         }
     }
+}
+
+/// Flushes everything written to the file system holding `dir` to disk (Linux `syncfs`; other
+/// Unix systems `sync`; elsewhere nothing).
+pub fn sync_filesystem(dir: &Path) -> io::Result<()> {
+    #[cfg(target_os = "linux")]
+    {
+        use std::os::fd::AsRawFd;
+        let d = File::open(dir)?;
+        // SAFETY: `syncfs` only reads the descriptor, which `d` keeps open for the call.
+        if unsafe { libc::syncfs(d.as_raw_fd()) } != 0 {
+            return Err(io::Error::last_os_error());
+        }
+    }
+    #[cfg(all(unix, not(target_os = "linux")))]
+    {
+        let _ = dir;
+        // SAFETY: `sync` takes no arguments and cannot fail.
+        unsafe { libc::sync() };
+    }
+    #[cfg(not(unix))]
+    let _ = dir;
+    Ok(())
 }

@@ -8,7 +8,7 @@ mod reward;
 mod run_folder;
 mod summary;
 
-pub use atomic::AtomicFile;
+pub use atomic::{AtomicFile, sync_filesystem};
 pub use dataset::{
     DatasetWriter, EXTENDED_COLUMNS, OBSTACLE_EXTENDED_COLUMNS, PAPER_COLUMNS, RecordSink,
 };
