@@ -261,7 +261,11 @@ impl Simulation {
         d.t = d.step as Real * m.dt;
         d.substeps = substeps;
         d.total_substeps += substeps as u64;
-        if !is_finite(&d.position) || !is_finite(&d.velocity) || d.velocity.norm() > MAX_SPEED {
+        // One test for NaN or ±inf in any of the six components (they propagate into the sum;
+        // a finite overflow to inf would be a blow-up too), one for the speed.
+        let sum =
+            d.position.x + d.position.y + d.position.z + d.velocity.x + d.velocity.y + d.velocity.z;
+        if !sum.is_finite() || d.velocity.norm_squared() > MAX_SPEED * MAX_SPEED {
             let what = format!(
                 "state became non-finite or blew up (position {:?}, velocity {:?})",
                 d.position.as_slice(),
@@ -279,7 +283,12 @@ impl Simulation {
         // Reward, eq. 26.
         let d_prev = d.d_target;
         let d_now = (d.position - d.target).norm();
-        let f_contact = d.forces.contact_magnitude();
+        // The wall contact force is the zero vector off the wall.
+        let f_contact = if d.forces.gap < 0.0 {
+            d.forces.contact_magnitude()
+        } else {
+            0.0
+        };
         let (mut reward, reached) =
             crate::mdp::reward(&m.spec.reward, d_prev, d_now, f_contact, m.target_radius);
         if let Some(w) = &self.obstacles {
