@@ -1,37 +1,93 @@
-//! Steps/s with 0, 100 and 1 000 obstacles in the paper's cylinder (robot held at the start by
-//! the scripted controller's gradient), rapier every 5 logged steps (the default).
+//! Steps/s with 0, 100 and 1 000 obstacles in the paper's cylinder and in the shipped
+//! bifurcation (`meshes/bifurcation.stl`), robot held near the start by the scripted
+//! gradient, default obstacle settings (docs/obstacles.md, "Performance").
 //!
 //! `cargo bench --bench obstacles`. Target: ≥ 50× real time with 100 obstacles, i.e.
 //! ≥ 250 000 logged steps/s at dt = 0.2 ms.
+//!
+//! Driver mode (one case, a fixed number of steps, no criterion; for callgrind):
+//! `ENDONAV_OBSTACLES_DRIVER=bifurcation:100:20000 target/release/deps/obstacles-<hash>`
+//! prints the steps/s and the rapier steps taken.
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use std::time::Instant;
+
+use criterion::{Criterion, Throughput};
 use endonav::math::Vec3;
 use endonav::{Simulation, Spec};
 
 const STEPS: u64 = 5_000;
 
-fn run(sim: &mut Simulation) {
-    sim.reset(0);
-    for _ in 0..STEPS {
-        let out = sim.step(Vec3::new(-0.3, 0.0, 0.0)).expect("bench step");
-        if out.terminated || out.truncated {
-            sim.reset(0);
-        }
+/// The spec of one case: `anatomy` is `cylinder` or `bifurcation`.
+fn spec(anatomy: &str, count: u64) -> Spec {
+    let mut toml = format!("[obstacles]\ncount = {count}\n");
+    if anatomy == "bifurcation" {
+        let file = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/bifurcation.stl");
+        // Target in the +y daughter (the default one is 0.45 m down the paper's cylinder).
+        toml.push_str(&format!(
+            "[anatomy]\nkind = \"mesh\"\nfile = {file:?}\n[task]\ntarget = [0.017, 0.0034, 0.0015]\n"
+        ));
     }
+    Spec::from_toml_layers(&[("bench", &toml)]).expect("spec")
 }
 
-fn obstacles(cr: &mut Criterion) {
+/// A proportional hold of the robot at `x0` \[m\] against the flow: −0.1 T/m roughly
+/// balances the drag of the mean flow (0.1 m/s), 200 T/m² pulls it back.
+fn hold(x: &Vec3, x0: &Vec3) -> Vec3 {
+    Vec3::new(-0.1 - 200.0 * (x.x - x0.x), 0.0, 0.0)
+}
+
+/// `steps` logged steps, resetting when an episode ends; returns the number of resets.
+fn run(sim: &mut Simulation, steps: u64) -> u64 {
+    let x0 = sim.reset(0).position;
+    let mut x = x0;
+    let mut resets = 0;
+    for _ in 0..steps {
+        let out = sim.step(hold(&x, &x0)).expect("bench step");
+        x = out.position;
+        if out.terminated || out.truncated {
+            sim.reset(0);
+            resets += 1;
+        }
+    }
+    resets
+}
+
+fn driver(arg: &str) {
+    let mut it = arg.split(':');
+    let anatomy = it.next().unwrap_or("cylinder");
+    let count: u64 = it.next().and_then(|s| s.parse().ok()).unwrap_or(100);
+    let steps: u64 = it.next().and_then(|s| s.parse().ok()).unwrap_or(20_000);
+    let mut sim = Simulation::new(&spec(anatomy, count)).expect("compiles");
+    sim.reset(0);
+    let t0 = Instant::now();
+    let resets = run(&mut sim, steps);
+    let secs = t0.elapsed().as_secs_f64();
+    let dx = sim.data().position - sim.data().start;
+    println!("robot displacement from the start {:?} m", dx.as_slice());
+    let c = sim.obstacle_world().map(|w| w.counters());
+    println!(
+        "{anatomy}/{count}: {steps} steps in {secs:.3} s = {:.0} steps/s; {resets} resets; last episode {c:?}",
+        steps as f64 / secs
+    );
+}
+
+fn main() {
+    if let Ok(arg) = std::env::var("ENDONAV_OBSTACLES_DRIVER") {
+        driver(&arg);
+        return;
+    }
+    let mut cr = Criterion::default().configure_from_args();
     let mut g = cr.benchmark_group("obstacles");
     g.throughput(Throughput::Elements(STEPS));
     g.sample_size(10);
-    for count in [0u64, 100, 1000] {
-        let toml = format!("[obstacles]\ncount = {count}\n");
-        let spec = Spec::from_toml_layers(&[("bench", &toml)]).expect("spec");
-        let mut sim = Simulation::new(&spec).expect("compiles");
-        g.bench_function(format!("cylinder/{count}"), |b| b.iter(|| run(&mut sim)));
+    for anatomy in ["cylinder", "bifurcation"] {
+        for count in [0u64, 100, 1000] {
+            let mut sim = Simulation::new(&spec(anatomy, count)).expect("compiles");
+            g.bench_function(format!("{anatomy}/{count}"), |b| {
+                b.iter(|| run(&mut sim, STEPS))
+            });
+        }
     }
     g.finish();
+    cr.final_summary();
 }
-
-criterion_group!(benches, obstacles);
-criterion_main!(benches);

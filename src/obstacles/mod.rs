@@ -6,7 +6,10 @@
 
 mod contact;
 mod csv;
+mod lumen_grid;
 mod model;
+mod near;
+mod rapier_set;
 mod shape;
 mod spec;
 mod tube;

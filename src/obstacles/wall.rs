@@ -9,6 +9,7 @@ use crate::geometry::Anatomy;
 use crate::geometry::centerline::{Branch, CenterlineGraph};
 use crate::geometry::mesh::TriangleMesh;
 use crate::math::{MIN_VAL, Real, Vec3};
+use crate::obstacles::lumen_grid::{SegmentGrid, SegmentRef};
 use crate::obstacles::tube_mesh;
 
 /// Where a point lies relative to one branch's polyline.
@@ -29,6 +30,16 @@ pub(crate) struct BranchDistance {
 
 /// The nearest point of `br` to `p`.
 pub(crate) fn branch_distance(br: &Branch, p: &Vec3) -> BranchDistance {
+    branch_distance_over(br, p, 0..br.points.len().saturating_sub(1))
+}
+
+/// The nearest point of `br` to `p` among the segments `segs` (ascending indices).
+#[inline]
+fn branch_distance_over(
+    br: &Branch,
+    p: &Vec3,
+    segs: impl Iterator<Item = usize>,
+) -> BranchDistance {
     let mut best = BranchDistance {
         full: Real::INFINITY,
         radial: Real::INFINITY,
@@ -37,7 +48,7 @@ pub(crate) fn branch_distance(br: &Branch, p: &Vec3) -> BranchDistance {
         at_start: false,
     };
     let last = br.points.len().saturating_sub(2);
-    for i in 0..br.points.len().saturating_sub(1) {
+    for i in segs {
         let a = br.points[i];
         let seg = br.points[i + 1] - a;
         let len2 = seg.norm_squared().max(MIN_VAL);
@@ -95,6 +106,11 @@ pub struct ObstacleWall {
     /// Ratio of the mesh's inscribed radius to the centerline radius \[-\]
     /// (cos(π/N) for an N-gon tube; 1 for a mesh whose radii are inscribed already).
     pub inscribed: Real,
+    /// Largest |dR/ds| along the centerline \[-\]: the lumen clearance of a point changes by
+    /// at most (1 + this) times its displacement.
+    pub radius_slope: Real,
+    /// Segments near each grid cell, for [`ObstacleWall::check`].
+    grid: Arc<SegmentGrid>,
 }
 
 impl ObstacleWall {
@@ -102,10 +118,22 @@ impl ObstacleWall {
     /// cylinder and for test anatomies).
     pub fn tube(centerline: CenterlineGraph, sides: u32) -> Self {
         let mesh = tube_mesh(&centerline, sides);
+        let radius_slope = centerline
+            .branches
+            .iter()
+            .flat_map(|br| {
+                br.points
+                    .windows(2)
+                    .zip(br.radii.windows(2))
+                    .map(|(p, r)| (r[1] - r[0]).abs() / (p[1] - p[0]).norm().max(MIN_VAL))
+            })
+            .fold(0.0, Real::max);
         Self {
             mesh: Arc::new(mesh),
+            grid: Arc::new(SegmentGrid::new(&centerline)),
             centerline,
             inscribed: (std::f64::consts::PI / sides.max(3) as Real).cos(),
+            radius_slope,
         }
     }
 
@@ -120,7 +148,48 @@ impl ObstacleWall {
     }
 
     /// Classifies the point `p` for a body of bounding radius `a` \[m\].
+    ///
+    /// Inside the lumen only the segments the grid lists for `p`'s cell are tested (the
+    /// answer is the full scan's, `lumen_grid`); elsewhere every segment is.
     pub fn check(&self, p: &Vec3, a: Real) -> LumenCheck {
+        if let Some(list) = self.grid.cell_of(p)
+            && let Some(c) = self.check_listed(list, p, a)
+        {
+            return c;
+        }
+        self.check_full(p, a)
+    }
+
+    /// `Some(Inside)` when the listed segments put `p` inside, `None` otherwise.
+    fn check_listed(&self, list: &[SegmentRef], p: &Vec3, a: Real) -> Option<LumenCheck> {
+        let mut best_clear = Real::NEG_INFINITY;
+        let mut i = 0;
+        while i < list.len() {
+            let b = list[i].branch;
+            let mut j = i + 1;
+            while j < list.len() && list[j].branch == b {
+                j += 1;
+            }
+            let br = &self.centerline.branches[b as usize];
+            let d = branch_distance_over(br, p, list[i..j].iter().map(|s| s.seg as usize));
+            i = j;
+            let open_end = d.beyond > 0.0
+                && if d.at_start {
+                    br.parent.is_none()
+                } else {
+                    br.children.is_empty()
+                };
+            if open_end {
+                continue;
+            }
+            let clear = d.radius * self.inscribed - d.full.max(d.radial) - a;
+            best_clear = best_clear.max(clear);
+        }
+        (best_clear >= 0.0).then_some(LumenCheck::Inside(best_clear))
+    }
+
+    /// [`ObstacleWall::check`] over every segment.
+    pub fn check_full(&self, p: &Vec3, a: Real) -> LumenCheck {
         let mut best_clear = Real::NEG_INFINITY;
         let mut best = None;
         let mut exited = false;

@@ -1,17 +1,19 @@
-//! `ObstacleWorld`: the rapier bodies, their flow coupling, recycling and the travelling window.
+//! `ObstacleWorld`: the bodies, their flow coupling, recycling and the travelling window.
+//!
+//! Every body's state lives here; only the bodies that may touch the wall or another body
+//! during the coming rapier step are rapier bodies ([`RapierSet`]), the others move as rapier
+//! would move a body without contacts (docs/obstacles.md, "Cost").
 
 use std::sync::Arc;
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rapier3d_f64::prelude::{
-    CCDSolver, ColliderBuilder, ColliderSet, DefaultBroadPhase, ImpulseJointSet,
-    IntegrationParameters, IslandManager, MultibodyJointSet, NarrowPhase, PhysicsPipeline,
-    RigidBodyBuilder, RigidBodyHandle, RigidBodySet, SoftBodySet,
-};
+use rapier3d_f64::prelude::RigidBodyHandle;
 
 use crate::flow::FlowField;
-use crate::math::{MIN_VAL, Real, Vec3, from_parry, rotate, rotation_arc, to_parry};
+use crate::math::{MIN_VAL, Real, Vec3};
+use crate::obstacles::near::{NearCache, scan};
+use crate::obstacles::rapier_set::RapierSet;
 use crate::obstacles::{LumenCheck, NearObstacle, ObstacleModel};
 
 /// Newton iterations of the implicit robot-contact solve (converges in 3–5).
@@ -32,7 +34,7 @@ pub struct ObstacleState {
     pub radius: Real,
 }
 
-/// Corrections made to keep the bodies in the vessel.
+/// Corrections made to keep the bodies in the vessel, and the rapier work.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ObstacleCounters {
     /// Rapier steps taken.
@@ -43,24 +45,23 @@ pub struct ObstacleCounters {
     pub respawned: u64,
     /// Bodies whose centre was found through the wall and projected back.
     pub corrections: u64,
+    /// Sum over rapier steps of the bodies rapier simulated (the others could touch nothing).
+    pub active_body_steps: u64,
 }
 
-/// The rapier world of one episode.
+/// The obstacle world of one episode.
 pub struct ObstacleWorld {
     model: Arc<ObstacleModel>,
-    params: IntegrationParameters,
-    pipeline: PhysicsPipeline,
-    islands: IslandManager,
-    broad_phase: DefaultBroadPhase,
-    narrow_phase: NarrowPhase,
-    bodies: RigidBodySet,
-    colliders: ColliderSet,
-    impulse_joints: ImpulseJointSet,
-    multibody_joints: MultibodyJointSet,
-    soft_bodies: SoftBodySet,
-    ccd: CCDSolver,
-    handles: Vec<RigidBodyHandle>,
+    rapier: RapierSet,
+    /// Rapier handle of each active body.
+    handles: Vec<Option<RigidBodyHandle>>,
     states: Vec<ObstacleState>,
+    /// Centre clearance from the inscribed wall at the states \[m\] (from the lumen check).
+    clearance: Vec<Real>,
+    /// Scratch: whether each body needs rapier this step; the sweep list.
+    need: Vec<bool>,
+    sweep: Vec<(Real, Real, u32)>,
+    near: NearCache,
     /// Time of `states` \[s\].
     t_states: Real,
     rng: ChaCha8Rng,
@@ -71,69 +72,52 @@ pub struct ObstacleWorld {
 impl std::fmt::Debug for ObstacleWorld {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("ObstacleWorld")
-            .field("bodies", &self.handles.len())
+            .field("bodies", &self.states.len())
             .field("t", &self.t_states)
             .field("counters", &self.counters)
             .finish()
     }
 }
 
-/// A clone rebuilds the rapier world from the bodies' states: the clone continues the same
-/// physics, but rapier's contact warm-start cache is not carried over, so the clone's
-/// trajectory is not bit-identical to the original's.
+/// A clone rebuilds the rapier world of the active bodies from their states: the clone
+/// continues the same physics, but rapier's contact warm-start cache is not carried over, so
+/// the clone's trajectory is not bit-identical to the original's.
 impl Clone for ObstacleWorld {
     fn clone(&self) -> Self {
         let mut w = Self::empty(self.model.clone(), self.seed);
         w.rng = self.rng.clone();
         w.counters = self.counters;
         w.t_states = self.t_states;
-        for s in &self.states {
-            w.add_body(s.position, s.velocity, s.axis);
-        }
-        w.refresh_states(self.t_states);
+        w.states = self.states.clone();
+        w.clearance = self.clearance.clone();
+        w.near = self.near.clone();
+        w.handles = self
+            .handles
+            .iter()
+            .zip(&self.states)
+            .map(|(h, s)| {
+                h.map(|_| {
+                    w.rapier
+                        .insert(&self.model, &s.position, &s.velocity, &s.axis)
+                })
+            })
+            .collect();
+        w.need = vec![false; w.states.len()];
         w
     }
 }
 
 impl ObstacleWorld {
     fn empty(model: Arc<ObstacleModel>, seed: u64) -> Self {
-        let params = IntegrationParameters {
-            dt: model.rapier_dt,
-            // Tolerances scale with the body size (µm), not rapier's default metre.
-            length_unit: model.geometry.half_thickness,
-            // Its speed cap is 400 length units per second: 2 mm/s for a cell, far below the
-            // blood's speed. The drag balance bounds the speed instead.
-            normalized_max_linear_velocity: Real::MAX,
-            // No CCD: it shape-casts every "fast" body (all of them: a cell travels several
-            // of its sizes per step) against the trimesh, ~1 ms per body. Motion relative to
-            // the wall is tangential; the lumen check catches any tunnelling.
-            max_ccd_substeps: 0,
-            // The bodies are velocity-driven and never stacked: one iteration resolves their
-            // contacts (4 is rapier's default, for piles).
-            num_solver_iterations: 1,
-            ..IntegrationParameters::default()
-        };
-        let mut colliders = ColliderSet::new();
-        colliders.insert(
-            ColliderBuilder::new(model.wall_shape.clone())
-                .friction(0.0)
-                .restitution(0.0),
-        );
         let mixed = model.spec.seed ^ seed.wrapping_mul(0x9E37_79B9_7F4A_7C15);
         Self {
-            params,
-            pipeline: PhysicsPipeline::new(),
-            islands: IslandManager::new(),
-            broad_phase: DefaultBroadPhase::default(),
-            narrow_phase: NarrowPhase::new(),
-            bodies: RigidBodySet::new(),
-            colliders,
-            impulse_joints: ImpulseJointSet::new(),
-            multibody_joints: MultibodyJointSet::new(),
-            soft_bodies: SoftBodySet::new(),
-            ccd: CCDSolver::new(),
+            rapier: RapierSet::new(&model),
             handles: Vec::new(),
             states: Vec::new(),
+            clearance: Vec::new(),
+            need: Vec::new(),
+            sweep: Vec::new(),
+            near: NearCache::default(),
             t_states: 0.0,
             rng: ChaCha8Rng::seed_from_u64(mixed),
             seed,
@@ -154,13 +138,24 @@ impl ObstacleWorld {
     ) -> Self {
         let mut w = Self::empty(model, seed);
         let m = w.model.clone();
-        for _ in 0..m.count {
+        for i in 0..m.count {
             let p = w.initial_point(robot);
             let axis = w.random_axis();
-            w.add_body(p, flow.velocity(&p, t), axis);
+            w.states.push(ObstacleState {
+                id: i as u32,
+                position: p,
+                velocity: flow.velocity(&p, t),
+                axis,
+                radius: m.geometry.equivalent_radius,
+            });
+            w.handles.push(None);
+            w.clearance.push(0.0);
+            w.need.push(false);
+        }
+        for i in 0..w.states.len() {
+            w.clearance[i] = w.centre_clearance(&w.states[i].position);
         }
         w.t_states = t;
-        w.refresh_states(t);
         w
     }
 
@@ -184,50 +179,19 @@ impl ObstacleWorld {
         self.counters
     }
 
+    /// Clearance of a centre from the inscribed wall \[m\] (0 when not inside).
+    fn centre_clearance(&self, p: &Vec3) -> Real {
+        match self.model.wall.check(p, 0.0) {
+            LumenCheck::Inside(c) => c,
+            _ => 0.0,
+        }
+    }
+
     fn random_axis(&mut self) -> Vec3 {
         let z: Real = self.rng.random_range(-1.0..1.0);
         let phi = std::f64::consts::TAU * self.rng.random::<Real>();
         let s = (1.0 - z * z).max(0.0).sqrt();
         Vec3::new(s * phi.cos(), s * phi.sin(), z)
-    }
-
-    fn add_body(&mut self, p: Vec3, v: Vec3, axis: Vec3) {
-        let m = &self.model;
-        let body = RigidBodyBuilder::dynamic()
-            .translation(to_parry(&p))
-            .linvel(to_parry(&v))
-            .lock_rotations()
-            .gravity_scale(0.0)
-            .can_sleep(false)
-            .build();
-        let h = self.bodies.insert(body);
-        let mut col = m.geometry.collider(m.spec.density).build();
-        // Rapier's cylinder axis is +y.
-        col.set_rotation_wrt_parent(rotation_arc(&Vec3::y(), &axis));
-        self.colliders.insert_with_parent(col, h, &mut self.bodies);
-        self.handles.push(h);
-    }
-
-    fn refresh_states(&mut self, t: Real) {
-        let r = self.model.geometry.equivalent_radius;
-        self.states.clear();
-        for (i, h) in self.handles.iter().enumerate() {
-            let b = &self.bodies[*h];
-            let axis = b
-                .colliders()
-                .first()
-                .and_then(|c| self.colliders.get(*c))
-                .map(|c| rotate(&c.rotation(), &Vec3::y()))
-                .unwrap_or_else(Vec3::y);
-            self.states.push(ObstacleState {
-                id: i as u32,
-                position: from_parry(b.translation()),
-                velocity: from_parry(b.linvel()),
-                axis,
-                radius: r,
-            });
-        }
-        self.t_states = t;
     }
 
     /// A point uniformly at random in the window (or the whole vessel), away from the robot.
@@ -284,26 +248,19 @@ impl ObstacleWorld {
     /// Bodies within contact reach of a robot at `p` \[m\] moving at `v` \[m/s\] during a step
     /// of `dt` \[s\] starting at `t` \[s\], positions extrapolated to `t`; returns the smallest
     /// surface gap to any body \[m\] (+inf with none).
+    ///
+    /// Scans the few candidates listed at the last rapier step when the conservative bound
+    /// allows it (`near` module), every body otherwise; the result is the same.
     pub fn near(&self, t: Real, p: &Vec3, v: &Vec3, dt: Real, out: &mut Vec<NearObstacle>) -> Real {
         out.clear();
         let reach = self.model.law.reach();
         let since = t - self.t_states;
-        let mut nearest = Real::INFINITY;
-        let robot_travel = v.norm() * dt;
-        for s in &self.states {
-            let c = s.position + s.velocity * since;
-            let dist = (c - p).norm();
-            nearest = nearest.min(dist - reach);
-            let margin = 2.0 * (robot_travel + s.velocity.norm() * dt) + 1e-9;
-            if dist < reach + margin {
-                out.push(NearObstacle {
-                    id: s.id,
-                    position: c,
-                    velocity: s.velocity,
-                });
-            }
+        if self.near.covers(t, p, v, dt) {
+            let ids = self.near.ids.iter().map(|&i| &self.states[i as usize]);
+            scan(ids, reach, since, p, v, dt, out)
+        } else {
+            scan(self.states.iter(), reach, since, p, v, dt, out)
         }
-        nearest
     }
 
     /// One rapier step of h = `rapier_dt` from the states' time, with the robot at `robot_p`
@@ -316,13 +273,12 @@ impl ObstacleWorld {
         let t = self.t_states;
         let decay = (-h / m.relaxation_time.max(MIN_VAL)).exp();
         let law = m.law;
-        for &hd in &self.handles {
-            let b = &mut self.bodies[hd];
-            let p = from_parry(b.translation());
-            let v = from_parry(b.linvel());
+        let drift = m.weight / m.drag;
+        for s in &mut self.states {
+            let p = s.position;
             // Drag toward the flow, exact for constant u over h (stable for h ≫ τ).
-            let u_eff = flow.velocity(&p, t) + m.weight / m.drag;
-            let mut v_new = u_eff + (v - u_eff) * decay;
+            let u_eff = flow.velocity(&p, t) + drift;
+            let mut v_new = u_eff + (s.velocity - u_eff) * decay;
             // Robot contact, implicit in the indentation: d1 + (h K / γ) d1^{3/2} = d_pred.
             let r = p - robot_p;
             let dist = r.norm();
@@ -344,29 +300,89 @@ impl ObstacleWorld {
                     v_new += n * (law.stiffness * d1 * d1.sqrt() / m.drag);
                 }
             }
-            b.set_linvel(to_parry(&v_new), true);
+            s.velocity = v_new;
         }
-        self.pipeline.step(
-            rapier3d_f64::math::Vector::ZERO,
-            &self.params,
-            &mut self.islands,
-            &mut self.broad_phase,
-            &mut self.narrow_phase,
-            &mut self.bodies,
-            &mut self.colliders,
-            &mut self.impulse_joints,
-            &mut self.multibody_joints,
-            &mut self.soft_bodies,
-            &mut self.ccd,
-            &(),
-            &(),
-        );
+        self.mark_active(h);
+        for i in 0..self.states.len() {
+            let s = &self.states[i];
+            match (self.need[i], self.handles[i]) {
+                (true, None) => {
+                    self.handles[i] =
+                        Some(self.rapier.insert(&m, &s.position, &s.velocity, &s.axis));
+                }
+                (true, Some(hd)) => self.rapier.set(hd, Some(&s.position), &s.velocity),
+                (false, Some(hd)) => {
+                    self.rapier.remove(hd);
+                    self.handles[i] = None;
+                }
+                (false, None) => {}
+            }
+        }
+        if self.rapier.len() > 0 {
+            self.rapier.step();
+            self.counters.active_body_steps += self.rapier.len() as u64;
+        }
+        for (s, hd) in self.states.iter_mut().zip(&self.handles) {
+            match hd {
+                Some(hd) => (s.position, s.velocity) = self.rapier.get(*hd),
+                // What rapier does to a body without contacts.
+                None => s.position += s.velocity * h,
+            }
+        }
         self.counters.rapier_steps += 1;
         self.keep_in_vessel(flow, t_new, robot_p);
-        self.refresh_states(t_new);
+        self.t_states = t_new;
+        self.near
+            .build(&self.states, t_new, robot_p, robot_v, h, law.reach());
     }
 
-    /// Recycling, window re-spawning and lumen corrections after a rapier step.
+    /// Marks in `need` the bodies that may touch the wall or another body during a step of
+    /// `h` \[s\] at their current velocities (docs/obstacles.md, "Cost").
+    fn mark_active(&mut self, h: Real) {
+        let m = &self.model;
+        let a = m.geometry.bounding_radius();
+        // Rapier's contact prediction is a fraction of the body size: one bounding radius of
+        // margin covers it.
+        let margin = a;
+        let lip = 1.0 + m.wall.radius_slope;
+        self.sweep.clear();
+        for (i, s) in self.states.iter().enumerate() {
+            let travel = s.velocity.norm() * h;
+            // The centre's clearance shrinks at most (1 + |dR/ds|) × its travel; active
+            // bodies stay active until twice the bound is clear (no flip-flop).
+            let bound = lip * travel + a + margin;
+            let factor = if self.handles[i].is_some() { 2.0 } else { 1.0 };
+            self.need[i] = self.clearance[i] < factor * bound;
+            // Swept ball of the step: centre at mid-travel, radius a + travel / 2 + margin.
+            let mid = s.position.x + 0.5 * h * s.velocity.x;
+            let rho = a + 0.5 * travel + margin;
+            self.sweep.push((mid - rho, mid + rho, i as u32));
+        }
+        self.sweep
+            .sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.2.cmp(&y.2)));
+        let contact = 2.0 * a + margin;
+        for k in 0..self.sweep.len() {
+            let (_, end, i) = self.sweep[k];
+            let si = &self.states[i as usize];
+            for &(start_j, _, j) in &self.sweep[k + 1..] {
+                if start_j > end {
+                    break;
+                }
+                let sj = &self.states[j as usize];
+                // Closest approach over [0, h] of the two centres moving linearly.
+                let dp = sj.position - si.position;
+                let dv = sj.velocity - si.velocity;
+                let s = (-dp.dot(&dv) / dv.norm_squared().max(MIN_VAL)).clamp(0.0, h);
+                if (dp + dv * s).norm() < contact {
+                    self.need[i as usize] = true;
+                    self.need[j as usize] = true;
+                }
+            }
+        }
+    }
+
+    /// Recycling, window re-spawning and lumen corrections after a rapier step; refreshes
+    /// every body's clearance.
     fn keep_in_vessel(&mut self, flow: &dyn FlowField, t: Real, robot: &Vec3) {
         let m = self.model.clone();
         let a = m.geometry.bounding_radius();
@@ -376,9 +392,8 @@ impl ObstacleWorld {
             .project(robot)
             .map(|p| p.tangent)
             .unwrap_or_else(Vec3::x);
-        for i in 0..self.handles.len() {
-            let hd = self.handles[i];
-            let p = from_parry(self.bodies[hd].translation());
+        for i in 0..self.states.len() {
+            let p = self.states[i].position;
             let mut place = None;
             match m.wall.check(&p, 0.0) {
                 LumenCheck::Exited => {
@@ -393,13 +408,14 @@ impl ObstacleWorld {
                 } => {
                     self.counters.corrections += 1;
                     let back = axis_point + radial * (radius - a).max(0.0) * 0.98;
-                    let b = &mut self.bodies[hd];
-                    let v = from_parry(b.linvel());
-                    let v_in = v - radial * v.dot(&radial).max(0.0);
-                    b.set_translation(to_parry(&back), true);
-                    b.set_linvel(to_parry(&v_in), true);
+                    let s = &mut self.states[i];
+                    let v = s.velocity;
+                    s.velocity = v - radial * v.dot(&radial).max(0.0);
+                    s.position = back;
+                    self.clearance[i] = self.centre_clearance(&back);
                 }
-                LumenCheck::Inside(_) => {
+                LumenCheck::Inside(c) => {
+                    self.clearance[i] = c;
                     if let Some(hw) = m.half_window {
                         let off = p - robot;
                         if off.norm() > hw {
@@ -413,10 +429,10 @@ impl ObstacleWorld {
                 }
             }
             if let Some(q) = place {
-                let u = flow.velocity(&q, t);
-                let b = &mut self.bodies[hd];
-                b.set_translation(to_parry(&q), true);
-                b.set_linvel(to_parry(&u), true);
+                let s = &mut self.states[i];
+                s.position = q;
+                s.velocity = flow.velocity(&q, t);
+                self.clearance[i] = self.centre_clearance(&q);
             }
         }
     }
