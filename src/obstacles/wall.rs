@@ -26,6 +26,8 @@ pub(crate) struct BranchDistance {
     pub beyond: Real,
     /// The overshoot, if any, is at the start.
     pub at_start: bool,
+    /// Index of the nearest segment.
+    pub seg: usize,
 }
 
 /// The nearest point of `br` to `p`.
@@ -46,6 +48,7 @@ fn branch_distance_over(
         radius: 0.0,
         beyond: 0.0,
         at_start: false,
+        seg: 0,
     };
     let last = br.points.len().saturating_sub(2);
     for i in segs {
@@ -70,6 +73,7 @@ fn branch_distance_over(
                 radius: br.radii[i] + (br.radii[i + 1] - br.radii[i]) * u,
                 beyond,
                 at_start: i == 0 && along < 0.0,
+                seg: i,
             };
         }
     }
@@ -152,17 +156,46 @@ impl ObstacleWall {
     /// Inside the lumen only the segments the grid lists for `p`'s cell are tested (the
     /// answer is the full scan's, `lumen_grid`); elsewhere every segment is.
     pub fn check(&self, p: &Vec3, a: Real) -> LumenCheck {
+        self.check_segment(p, a).0
+    }
+
+    /// [`ObstacleWall::check`], and the nearest segment of the branch giving the clearance
+    /// when inside.
+    pub(crate) fn check_segment(&self, p: &Vec3, a: Real) -> (LumenCheck, Option<SegmentRef>) {
         if let Some(list) = self.grid.cell_of(p)
-            && let Some(c) = self.check_listed(list, p, a)
+            && let Some((c, seg)) = self.check_listed(list, p, a)
         {
-            return c;
+            return (c, Some(seg));
         }
-        self.check_full(p, a)
+        self.check_full_segment(p, a)
+    }
+
+    /// Distance from `p` to segment `seg` \[m\], the raw segment parameter of its foot \[-\]
+    /// (outside \[0, 1\] past an end), and the smaller inscribed radius of its two ends \[m\].
+    ///
+    /// The set of points within ρ of a segment is convex: a straight path whose two ends are
+    /// within `radius − a` of the segment keeps a body of bounding radius `a` in that tube.
+    #[inline]
+    pub(crate) fn segment_tube(&self, seg: SegmentRef, p: &Vec3) -> (Real, Real, Real) {
+        let br = &self.centerline.branches[seg.branch as usize];
+        let k = seg.seg as usize;
+        let a = br.points[k];
+        let d = br.points[k + 1] - a;
+        let raw = (p - a).dot(&d) / d.norm_squared().max(MIN_VAL);
+        let q = a + d * raw.clamp(0.0, 1.0);
+        let r = br.radii[k].min(br.radii[k + 1]) * self.inscribed;
+        ((p - q).norm(), raw, r)
     }
 
     /// `Some(Inside)` when the listed segments put `p` inside, `None` otherwise.
-    fn check_listed(&self, list: &[SegmentRef], p: &Vec3, a: Real) -> Option<LumenCheck> {
+    fn check_listed(
+        &self,
+        list: &[SegmentRef],
+        p: &Vec3,
+        a: Real,
+    ) -> Option<(LumenCheck, SegmentRef)> {
         let mut best_clear = Real::NEG_INFINITY;
+        let mut best_seg = SegmentRef { branch: 0, seg: 0 };
         let mut i = 0;
         while i < list.len() {
             let b = list[i].branch;
@@ -183,13 +216,23 @@ impl ObstacleWall {
                 continue;
             }
             let clear = d.radius * self.inscribed - d.full.max(d.radial) - a;
-            best_clear = best_clear.max(clear);
+            if clear > best_clear {
+                best_clear = clear;
+                best_seg = SegmentRef {
+                    branch: b,
+                    seg: d.seg as u32,
+                };
+            }
         }
-        (best_clear >= 0.0).then_some(LumenCheck::Inside(best_clear))
+        (best_clear >= 0.0).then_some((LumenCheck::Inside(best_clear), best_seg))
     }
 
     /// [`ObstacleWall::check`] over every segment.
     pub fn check_full(&self, p: &Vec3, a: Real) -> LumenCheck {
+        self.check_full_segment(p, a).0
+    }
+
+    fn check_full_segment(&self, p: &Vec3, a: Real) -> (LumenCheck, Option<SegmentRef>) {
         let mut best_clear = Real::NEG_INFINITY;
         let mut best = None;
         let mut exited = false;
@@ -213,16 +256,20 @@ impl ObstacleWall {
             let clear = r_in - d.full.max(d.radial) - a;
             if clear > best_clear {
                 best_clear = clear;
-                best = Some((b, r_in));
+                best = Some((b, r_in, d.seg));
             }
         }
         if best_clear >= 0.0 {
-            return LumenCheck::Inside(best_clear);
+            let seg = best.map(|(b, _, k)| SegmentRef {
+                branch: b as u32,
+                seg: k as u32,
+            });
+            return (LumenCheck::Inside(best_clear), seg);
         }
         if exited {
-            return LumenCheck::Exited;
+            return (LumenCheck::Exited, None);
         }
-        let (b, r_in) = best.unwrap_or((0, 0.0));
+        let (b, r_in, _) = best.unwrap_or((0, 0.0, 0));
         let br = &self.centerline.branches[b];
         let (axis_point, tangent) = nearest_on_branch(br, p);
         let off = p - axis_point;
@@ -232,12 +279,15 @@ impl ObstacleWall {
         } else {
             super::tube::perpendicular_of(&tangent)
         };
-        LumenCheck::Outside {
-            branch: b,
-            axis_point,
-            radial,
-            radius: r_in,
-        }
+        (
+            LumenCheck::Outside {
+                branch: b,
+                axis_point,
+                radial,
+                radius: r_in,
+            },
+            None,
+        )
     }
 
     /// A uniformly random point of the cross-section at (`branch`, `s`), at least `a` \[m\]

@@ -12,6 +12,7 @@ use rapier3d_f64::prelude::RigidBodyHandle;
 
 use crate::flow::FlowField;
 use crate::math::{MIN_VAL, Real, Vec3};
+use crate::obstacles::lumen_grid::SegmentRef;
 use crate::obstacles::near::{NearCache, scan};
 use crate::obstacles::rapier_set::RapierSet;
 use crate::obstacles::{LumenCheck, NearObstacle, ObstacleModel};
@@ -58,9 +59,15 @@ pub struct ObstacleWorld {
     states: Vec<ObstacleState>,
     /// Centre clearance from the inscribed wall at the states \[m\] (from the lumen check).
     clearance: Vec<Real>,
-    /// Scratch: whether each body needs rapier this step; the sweep list.
+    /// Nearest centerline segment at the last lumen check.
+    seg: Vec<Option<SegmentRef>>,
+    /// Scratch: whether each body needs rapier this step; whether a free body's whole step
+    /// is proven inside its segment's tube; the swept extent along x of each body.
     need: Vec<bool>,
-    sweep: Vec<(Real, Real, u32)>,
+    proven: Vec<bool>,
+    sweep: Vec<(Real, Real)>,
+    /// Bodies sorted by the start of their swept extent (kept between steps: nearly sorted).
+    order: Vec<u32>,
     near: NearCache,
     /// Time of `states` \[s\].
     t_states: Real,
@@ -90,6 +97,8 @@ impl Clone for ObstacleWorld {
         w.t_states = self.t_states;
         w.states = self.states.clone();
         w.clearance = self.clearance.clone();
+        w.seg = self.seg.clone();
+        w.order = self.order.clone();
         w.near = self.near.clone();
         w.handles = self
             .handles
@@ -103,6 +112,8 @@ impl Clone for ObstacleWorld {
             })
             .collect();
         w.need = vec![false; w.states.len()];
+        w.proven = vec![false; w.states.len()];
+        w.sweep = vec![(0.0, 0.0); w.states.len()];
         w
     }
 }
@@ -115,8 +126,11 @@ impl ObstacleWorld {
             handles: Vec::new(),
             states: Vec::new(),
             clearance: Vec::new(),
+            seg: Vec::new(),
             need: Vec::new(),
+            proven: Vec::new(),
             sweep: Vec::new(),
+            order: Vec::new(),
             near: NearCache::default(),
             t_states: 0.0,
             rng: ChaCha8Rng::seed_from_u64(mixed),
@@ -150,10 +164,14 @@ impl ObstacleWorld {
             });
             w.handles.push(None);
             w.clearance.push(0.0);
+            w.seg.push(None);
             w.need.push(false);
+            w.proven.push(false);
+            w.sweep.push((0.0, 0.0));
+            w.order.push(i as u32);
         }
         for i in 0..w.states.len() {
-            w.clearance[i] = w.centre_clearance(&w.states[i].position);
+            w.locate(i);
         }
         w.t_states = t;
         w
@@ -179,12 +197,15 @@ impl ObstacleWorld {
         self.counters
     }
 
-    /// Clearance of a centre from the inscribed wall \[m\] (0 when not inside).
-    fn centre_clearance(&self, p: &Vec3) -> Real {
-        match self.model.wall.check(p, 0.0) {
+    /// Refreshes body `i`'s clearance from the inscribed wall (0 when not inside) and
+    /// nearest segment.
+    fn locate(&mut self, i: usize) {
+        let (c, seg) = self.model.wall.check_segment(&self.states[i].position, 0.0);
+        self.clearance[i] = match c {
             LumenCheck::Inside(c) => c,
             _ => 0.0,
-        }
+        };
+        self.seg[i] = seg;
     }
 
     fn random_axis(&mut self) -> Vec3 {
@@ -337,47 +358,77 @@ impl ObstacleWorld {
     }
 
     /// Marks in `need` the bodies that may touch the wall or another body during a step of
-    /// `h` \[s\] at their current velocities (docs/obstacles.md, "Cost").
+    /// `h` \[s\] at their current velocities, and in `proven` the free bodies whose whole
+    /// step stays inside their segment's tube (docs/obstacles.md, "Cost").
     fn mark_active(&mut self, h: Real) {
         let m = &self.model;
+        let wall = &m.wall;
         let a = m.geometry.bounding_radius();
         // Rapier's contact prediction is a fraction of the body size: one bounding radius of
         // margin covers it.
         let margin = a;
-        let lip = 1.0 + m.wall.radius_slope;
-        self.sweep.clear();
+        let lip = 1.0 + wall.radius_slope;
         for (i, s) in self.states.iter().enumerate() {
             let travel = s.velocity.norm() * h;
-            // The centre's clearance shrinks at most (1 + |dR/ds|) × its travel; active
-            // bodies stay active until twice the bound is clear (no flip-flop).
-            let bound = lip * travel + a + margin;
+            // Active bodies stay active until twice the margin is clear (no flip-flop).
             let factor = if self.handles[i].is_some() { 2.0 } else { 1.0 };
-            self.need[i] = self.clearance[i] < factor * bound;
+            self.proven[i] = false;
+            self.need[i] = match self.seg[i] {
+                Some(sg) => {
+                    // Both ends of the straight step within the segment's tube, shrunk by
+                    // the body and the margin: so is the whole step (convexity).
+                    let (d0, _, r) = wall.segment_tube(sg, &s.position);
+                    let (d1, u1, _) = wall.segment_tube(sg, &(s.position + s.velocity * h));
+                    let free = d0.max(d1) <= r - a - factor * margin;
+                    self.proven[i] = free && (0.0..=1.0).contains(&u1);
+                    !free
+                }
+                // The clearance shrinks at most (1 + |dR/ds|) × the travel.
+                None => self.clearance[i] < factor * (lip * travel + a + margin),
+            };
             // Swept ball of the step: centre at mid-travel, radius a + travel / 2 + margin.
             let mid = s.position.x + 0.5 * h * s.velocity.x;
             let rho = a + 0.5 * travel + margin;
-            self.sweep.push((mid - rho, mid + rho, i as u32));
+            self.sweep[i] = (mid - rho, mid + rho);
         }
-        self.sweep
-            .sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.2.cmp(&y.2)));
+        // Insertion sort of the previous order: nearly sorted, so about linear.
+        let key = |i: u32| (self.sweep[i as usize].0, i);
+        for k in 1..self.order.len() {
+            let cur = self.order[k];
+            let kc = key(cur);
+            let mut j = k;
+            while j > 0 && {
+                let kp = key(self.order[j - 1]);
+                kp.0.total_cmp(&kc.0).then(kp.1.cmp(&kc.1)).is_gt()
+            } {
+                self.order[j] = self.order[j - 1];
+                j -= 1;
+            }
+            self.order[j] = cur;
+        }
         let contact = 2.0 * a + margin;
-        for k in 0..self.sweep.len() {
-            let (_, end, i) = self.sweep[k];
-            let si = &self.states[i as usize];
-            for &(start_j, _, j) in &self.sweep[k + 1..] {
-                if start_j > end {
+        for k in 0..self.order.len() {
+            let i = self.order[k] as usize;
+            let end = self.sweep[i].1;
+            let si = &self.states[i];
+            for &j in &self.order[k + 1..] {
+                let j = j as usize;
+                if self.sweep[j].0 > end {
                     break;
                 }
-                let sj = &self.states[j as usize];
+                let sj = &self.states[j];
                 // Closest approach over [0, h] of the two centres moving linearly.
                 let dp = sj.position - si.position;
                 let dv = sj.velocity - si.velocity;
                 let s = (-dp.dot(&dv) / dv.norm_squared().max(MIN_VAL)).clamp(0.0, h);
                 if (dp + dv * s).norm() < contact {
-                    self.need[i as usize] = true;
-                    self.need[j as usize] = true;
+                    self.need[i] = true;
+                    self.need[j] = true;
                 }
             }
+        }
+        for (p, n) in self.proven.iter_mut().zip(&self.need) {
+            *p &= !*n;
         }
     }
 
@@ -395,7 +446,15 @@ impl ObstacleWorld {
         for i in 0..self.states.len() {
             let p = self.states[i].position;
             let mut place = None;
-            match m.wall.check(&p, 0.0) {
+            let check = if self.proven[i] {
+                // Free, and its whole step inside its segment's tube: still inside.
+                LumenCheck::Inside(self.clearance[i])
+            } else {
+                let (c, seg) = m.wall.check_segment(&p, 0.0);
+                self.seg[i] = seg;
+                c
+            };
+            match check {
                 LumenCheck::Exited => {
                     self.counters.recycled += 1;
                     place = Some(self.edge_point(robot, true));
@@ -412,10 +471,12 @@ impl ObstacleWorld {
                     let v = s.velocity;
                     s.velocity = v - radial * v.dot(&radial).max(0.0);
                     s.position = back;
-                    self.clearance[i] = self.centre_clearance(&back);
+                    self.locate(i);
                 }
                 LumenCheck::Inside(c) => {
-                    self.clearance[i] = c;
+                    if !self.proven[i] {
+                        self.clearance[i] = c;
+                    }
                     if let Some(hw) = m.half_window {
                         let off = p - robot;
                         if off.norm() > hw {
@@ -432,7 +493,7 @@ impl ObstacleWorld {
                 let s = &mut self.states[i];
                 s.position = q;
                 s.velocity = flow.velocity(&q, t);
-                self.clearance[i] = self.centre_clearance(&q);
+                self.locate(i);
             }
         }
     }
