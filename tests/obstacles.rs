@@ -226,3 +226,43 @@ fn zero_obstacles_reproduce_the_obstacle_free_run_byte_for_byte() {
     let header = format!("{PAPER_COLUMNS},{EXTENDED_COLUMNS}\n");
     assert!(a.starts_with(header.as_bytes()));
 }
+
+#[test]
+fn a_run_folder_gets_obstacles_csv_with_every_body_in_the_lumen() {
+    use endonav::Model;
+    use endonav::mdp::{RunOptions, write_run};
+    let dir = tempfile::tempdir().unwrap();
+    // 0.02 s at dt = 0.2 ms = 100 steps; rows at t = 0 and every 10th step: 11 instants.
+    let s = spec("[task]\nduration = 0.02\n[obstacles]\ncount = 50\ncsv_every = 10\n");
+    let model = Arc::new(Model::compile(&s).unwrap());
+    let mut c = s.controller.build(&model).unwrap();
+    let summary = write_run(model, c.as_mut(), &RunOptions::default(), dir.path()).unwrap();
+    let text = std::fs::read_to_string(dir.path().join("obstacles.csv")).expect("obstacles.csv");
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t,id,x,y,z,radius"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let instants = 1 + summary.steps / 10;
+    assert_eq!(summary.steps, 100);
+    assert_eq!(rows.len() as u64, instants * 50);
+    // No temporary file left behind.
+    assert!(!dir.path().join(".obstacles.csv.tmp").exists());
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r[1] as usize, k % 50, "ids in order at each instant");
+        assert_eq!(r[0], (k / 50) as f64 * 10.0 * 2e-4, "t of row {k}");
+        // The paper's cylinder (Table I): axis y = 0, z = 1.5 mm, radius 1.5 mm, x in [0, 0.5].
+        let rho = (r[3] * r[3] + (r[4] - 1.5e-3).powi(2)).sqrt();
+        assert!(
+            rho < 1.5e-3 && (0.0..=0.5).contains(&r[2]),
+            "row {k}: {r:?}"
+        );
+    }
+    // Without csv_every nothing is written.
+    let dir2 = tempfile::tempdir().unwrap();
+    let s2 = spec("[task]\nduration = 0.02\n[obstacles]\ncount = 50\n");
+    let model2 = Arc::new(Model::compile(&s2).unwrap());
+    let mut c2 = s2.controller.build(&model2).unwrap();
+    write_run(model2, c2.as_mut(), &RunOptions::default(), dir2.path()).unwrap();
+    assert!(!dir2.path().join("obstacles.csv").exists());
+}
