@@ -14,7 +14,7 @@ use crate::geometry::centerline::CenterlineGraph;
 use crate::math::{MIN_VAL, Real, Vec3};
 
 /// Most grid cells (the cell is enlarged to stay below) \[-\].
-const MAX_CELLS: usize = 1 << 15;
+const MAX_CELLS: usize = 1 << 18;
 
 /// One listed segment: branch and index of its first point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -48,7 +48,7 @@ fn segment_distance(a: &Vec3, b: &Vec3, p: &Vec3) -> Real {
 }
 
 impl SegmentGrid {
-    /// The grid of `graph`, cells about one largest radius wide.
+    /// The grid of `graph`, cells about half the largest radius wide.
     pub fn new(graph: &CenterlineGraph) -> Self {
         let mut lo = Vec3::repeat(Real::INFINITY);
         let mut hi = Vec3::repeat(Real::NEG_INFINITY);
@@ -73,7 +73,8 @@ impl SegmentGrid {
         lo -= Vec3::repeat(pad);
         hi += Vec3::repeat(pad);
         let ext = hi - lo;
-        let mut cell = r_max;
+        // Half a radius: a cell then lists a handful of segments per branch.
+        let mut cell = 0.5 * r_max;
         let dims = loop {
             let d = [0, 1, 2].map(|k| ((ext[k] / cell).ceil() as usize).max(1));
             if d[0] * d[1] * d[2] <= MAX_CELLS {
