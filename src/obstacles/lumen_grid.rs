@@ -144,3 +144,54 @@ impl SegmentGrid {
         Some(&self.items[self.start[n] as usize..self.start[n + 1] as usize])
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use crate::geometry::centerline::{Branch, CenterlineGraph};
+    use crate::math::Vec3;
+    use crate::obstacles::{LumenCheck, ObstacleWall};
+
+    /// A Y (10 mm parent, two 10 mm daughters at ±30°, radius 1 mm tapering to 0.8 mm).
+    fn y() -> CenterlineGraph {
+        let j = Vec3::new(0.01, 0.0, 0.0);
+        let pts: Vec<Vec3> = (0..=20)
+            .map(|i| Vec3::new(5e-4 * i as f64, 0.0, 0.0))
+            .collect();
+        let mut parent = Branch::new(pts, vec![1e-3; 21]);
+        parent.children = vec![1, 2];
+        let mut branches = vec![parent];
+        for s in [1.0, -1.0] {
+            let d = Vec3::new(30f64.to_radians().cos(), s * 30f64.to_radians().sin(), 0.0);
+            let pts: Vec<Vec3> = (0..=20).map(|i| j + d * (5e-4 * i as f64)).collect();
+            let r = (0..=20).map(|i| 1e-3 - 1e-5 * i as f64).collect();
+            let mut b = Branch::new(pts, r);
+            b.parent = Some(0);
+            branches.push(b);
+        }
+        CenterlineGraph { branches }
+    }
+
+    #[test]
+    fn the_grid_answers_exactly_as_the_full_scan() {
+        // The grid only prunes segments that cannot be nearest (module docs): for every
+        // point, inside or not, `check` must equal `check_full` bit for bit.
+        let wall = ObstacleWall::tube(y(), 16);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut inside = 0;
+        for _ in 0..20_000 {
+            let p = Vec3::new(
+                rng.random_range(-2e-3..0.022),
+                rng.random_range(-8e-3..8e-3),
+                rng.random_range(-1.2e-3..1.2e-3),
+            );
+            let a = wall.check(&p, 0.0);
+            assert_eq!(a, wall.check_full(&p, 0.0), "at {p:?}");
+            inside += matches!(a, LumenCheck::Inside(_)) as usize;
+        }
+        // Both classes are exercised.
+        assert!(inside > 1000 && inside < 19_000, "{inside}");
+    }
+}

@@ -119,3 +119,56 @@ pub(crate) fn scan<'a>(
     }
     nearest
 }
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+
+    #[test]
+    fn the_candidates_give_the_full_scan_whenever_the_bound_holds() {
+        // 300 bodies at 0.1 m/s around a robot; queries over one 1 ms interval (the
+        // states' time ahead of the query, as in the simulation) with the robot drifting:
+        // whenever `covers` holds, the candidate scan must equal the full scan exactly.
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let reach = 253e-6;
+        let states: Vec<ObstacleState> = (0..300)
+            .map(|i| ObstacleState {
+                id: i,
+                position: Vec3::new(
+                    rng.random_range(-2e-3..2e-3),
+                    rng.random_range(-1e-3..1e-3),
+                    rng.random_range(-1e-3..1e-3),
+                ),
+                velocity: Vec3::new(0.1, rng.random_range(-0.01..0.01), 0.0),
+                axis: Vec3::y(),
+                radius: 3e-6,
+            })
+            .collect();
+        let (h, dt) = (1e-3, 2e-4);
+        let mut covered = 0;
+        for trial in 0..200 {
+            let p0 = Vec3::new(rng.random_range(-1e-3..1e-3), 0.0, 0.0);
+            let v = Vec3::new(rng.random_range(-0.05..0.05), 0.0, 0.0);
+            let mut cache = NearCache::default();
+            cache.build(&states, h, &p0, &v, h, reach);
+            for k in 0..5 {
+                let t = k as Real * dt;
+                let p = p0 + v * t + Vec3::new(0.0, 1e-6 * trial as Real, 0.0);
+                let (mut a, mut b) = (Vec::new(), Vec::new());
+                let full = scan(states.iter(), reach, t - h, &p, &v, dt, &mut a);
+                if cache.covers(t, &p, &v, dt) {
+                    covered += 1;
+                    let ids = cache.ids.iter().map(|&i| &states[i as usize]);
+                    let fast = scan(ids, reach, t - h, &p, &v, dt, &mut b);
+                    assert_eq!(full.to_bits(), fast.to_bits(), "trial {trial} step {k}");
+                    assert_eq!(a, b, "trial {trial} step {k}");
+                }
+            }
+        }
+        // The bound holds for most queries (else the cache would be useless).
+        assert!(covered > 900, "{covered} of 1000");
+    }
+}
