@@ -1,7 +1,7 @@
 //! `ObstacleWorld`: the bodies, their flow coupling, recycling and the travelling window.
 //!
 //! Every body's state lives here; only the bodies that may touch the wall or another body
-//! during the coming rapier step are rapier bodies ([`RapierSet`]), the others move as rapier
+//! during the coming rapier step are rapier bodies (`RapierSet`), the others move as rapier
 //! would move a body without contacts (docs/obstacles.md, "Cost").
 
 use std::sync::Arc;
@@ -66,6 +66,8 @@ pub struct ObstacleWorld {
     need: Vec<bool>,
     proven: Vec<bool>,
     sweep: Vec<(Real, Real)>,
+    /// Scratch: centre \[m\] and radius \[m\] of each body's swept ball.
+    swept: Vec<(Vec3, Real)>,
     /// Bodies sorted by the start of their swept extent (kept between steps: nearly sorted).
     order: Vec<u32>,
     near: NearCache,
@@ -114,6 +116,7 @@ impl Clone for ObstacleWorld {
         w.need = vec![false; w.states.len()];
         w.proven = vec![false; w.states.len()];
         w.sweep = vec![(0.0, 0.0); w.states.len()];
+        w.swept = vec![(Vec3::zeros(), 0.0); w.states.len()];
         w
     }
 }
@@ -130,6 +133,7 @@ impl ObstacleWorld {
             need: Vec::new(),
             proven: Vec::new(),
             sweep: Vec::new(),
+            swept: Vec::new(),
             order: Vec::new(),
             near: NearCache::default(),
             t_states: 0.0,
@@ -168,6 +172,7 @@ impl ObstacleWorld {
             w.need.push(false);
             w.proven.push(false);
             w.sweep.push((0.0, 0.0));
+            w.swept.push((Vec3::zeros(), 0.0));
             w.order.push(i as u32);
         }
         for i in 0..w.states.len() {
@@ -387,9 +392,10 @@ impl ObstacleWorld {
                 None => self.clearance[i] < factor * (lip * travel + a + margin),
             };
             // Swept ball of the step: centre at mid-travel, radius a + travel / 2 + margin.
-            let mid = s.position.x + 0.5 * h * s.velocity.x;
+            let mid = s.position + s.velocity * (0.5 * h);
             let rho = a + 0.5 * travel + margin;
-            self.sweep[i] = (mid - rho, mid + rho);
+            self.sweep[i] = (mid.x - rho, mid.x + rho);
+            self.swept[i] = (mid, rho);
         }
         // Insertion sort of the previous order: nearly sorted, so about linear.
         let key = |i: u32| (self.sweep[i as usize].0, i);
@@ -415,6 +421,12 @@ impl ObstacleWorld {
                 let j = j as usize;
                 if self.sweep[j].0 > end {
                     break;
+                }
+                // Disjoint swept balls cannot meet.
+                let (ci, ri) = self.swept[i];
+                let (cj, rj) = self.swept[j];
+                if (cj - ci).norm_squared() > (ri + rj) * (ri + rj) {
+                    continue;
                 }
                 let sj = &self.states[j];
                 // Closest approach over [0, h] of the two centres moving linearly.
