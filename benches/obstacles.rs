@@ -1,6 +1,7 @@
 //! Steps/s with 0, 100 and 1 000 obstacles in the paper's cylinder and in the shipped
-//! bifurcation (`meshes/bifurcation.stl`), robot held near the start by the scripted
-//! gradient, default obstacle settings (docs/obstacles.md, "Performance").
+//! bifurcation (`meshes/bifurcation.stl`), the robot held near its start against the flow by
+//! a proportional gradient (`hold`), default obstacle settings (docs/obstacles.md,
+//! "Performance").
 //!
 //! `cargo bench --bench obstacles`. Target: ≥ 50× real time with 100 obstacles, i.e.
 //! ≥ 250 000 logged steps/s at dt = 0.2 ms.
