@@ -25,6 +25,8 @@ pub(crate) struct NearCache {
     d_min: Real,
     /// Indices (ascending) of the candidates.
     pub ids: Vec<u32>,
+    /// Scratch: each body's centre distance minus reach at the build \[m\].
+    gaps: Vec<Real>,
     /// Whether the cache was built since the states last changed.
     pub valid: bool,
 }
@@ -41,33 +43,31 @@ impl NearCache {
         h: Real,
         reach: Real,
     ) {
-        let v_max = states
-            .iter()
-            .map(|s| s.velocity.norm())
-            .fold(0.0, Real::max);
-        let d_min = states
-            .iter()
-            .map(|s| (s.position - p0).norm() - reach)
-            .fold(Real::INFINITY, Real::min);
+        self.gaps.clear();
+        let mut v_max: Real = 0.0;
+        let mut d_min = Real::INFINITY;
+        for s in states {
+            v_max = v_max.max(s.velocity.norm());
+            let g = (s.position - p0).norm() - reach;
+            d_min = d_min.min(g);
+            self.gaps.push(g);
+        }
         // Budget for the robot's and the bodies' travel over the interval (twice the robot's
         // current speed: it may accelerate), plus the near-list margin of one step.
         let budget = 4.0 * (v0.norm() + v_max) * h + 1e-9;
         let limit = budget.max(d_min + 2.0 * budget);
         self.ids.clear();
-        for s in states {
-            if (s.position - p0).norm() - reach <= limit {
+        for (s, g) in states.iter().zip(&self.gaps) {
+            if *g <= limit {
                 self.ids.push(s.id);
             }
         }
-        *self = Self {
-            p0: *p0,
-            t0,
-            v_max,
-            limit,
-            d_min,
-            ids: std::mem::take(&mut self.ids),
-            valid: true,
-        };
+        self.p0 = *p0;
+        self.t0 = t0;
+        self.v_max = v_max;
+        self.limit = limit;
+        self.d_min = d_min;
+        self.valid = true;
     }
 
     /// Whether a query at time `t` \[s\] for a robot at `p` moving at `v` over `dt` may use

@@ -170,21 +170,27 @@ impl ObstacleWall {
         self.check_full_segment(p, a)
     }
 
-    /// Distance from `p` to segment `seg` \[m\], the raw segment parameter of its foot \[-\]
-    /// (outside \[0, 1\] past an end), and the smaller inscribed radius of its two ends \[m\].
+    /// For the straight path from `p` to `q` \[m\]: the larger distance of its two ends to
+    /// segment `seg` \[m\], the raw segment parameter of `q`'s foot \[-\] (outside \[0, 1\]
+    /// past an end), and the smaller inscribed radius of the segment's two ends \[m\].
     ///
     /// The set of points within ρ of a segment is convex: a straight path whose two ends are
     /// within `radius − a` of the segment keeps a body of bounding radius `a` in that tube.
     #[inline]
-    pub(crate) fn segment_tube(&self, seg: SegmentRef, p: &Vec3) -> (Real, Real, Real) {
+    pub(crate) fn segment_tube(&self, seg: SegmentRef, p: &Vec3, q: &Vec3) -> (Real, Real, Real) {
         let br = &self.centerline.branches[seg.branch as usize];
         let k = seg.seg as usize;
         let a = br.points[k];
         let d = br.points[k + 1] - a;
-        let raw = (p - a).dot(&d) / d.norm_squared().max(MIN_VAL);
-        let q = a + d * raw.clamp(0.0, 1.0);
+        let inv = 1.0 / d.norm_squared().max(MIN_VAL);
+        let foot = |x: &Vec3| {
+            let raw = (x - a).dot(&d) * inv;
+            ((x - (a + d * raw.clamp(0.0, 1.0))).norm(), raw)
+        };
+        let (dp, _) = foot(p);
+        let (dq, uq) = foot(q);
         let r = br.radii[k].min(br.radii[k + 1]) * self.inscribed;
-        ((p - q).norm(), raw, r)
+        (dp.max(dq), uq, r)
     }
 
     /// `Some(Inside)` when the listed segments put `p` inside, `None` otherwise.

@@ -382,9 +382,9 @@ impl ObstacleWorld {
                 Some(sg) => {
                     // Both ends of the straight step within the segment's tube, shrunk by
                     // the body and the margin: so is the whole step (convexity).
-                    let (d0, _, r) = wall.segment_tube(sg, &s.position);
-                    let (d1, u1, _) = wall.segment_tube(sg, &(s.position + s.velocity * h));
-                    let free = d0.max(d1) <= r - a - factor * margin;
+                    let end = s.position + s.velocity * h;
+                    let (d, u1, r) = wall.segment_tube(sg, &s.position, &end);
+                    let free = d <= r - a - factor * margin;
                     self.proven[i] = free && (0.0..=1.0).contains(&u1);
                     !free
                 }
