@@ -9,6 +9,7 @@ use crate::geometry::Anatomy;
 use crate::geometry::centerline::{Branch, CenterlineGraph};
 use crate::geometry::mesh::TriangleMesh;
 use crate::math::{MIN_VAL, Real, Vec3};
+use crate::obstacles::lumen_grid::{SegmentGrid, SegmentRef};
 use crate::obstacles::tube_mesh;
 
 /// Where a point lies relative to one branch's polyline.
@@ -25,19 +26,32 @@ pub(crate) struct BranchDistance {
     pub beyond: Real,
     /// The overshoot, if any, is at the start.
     pub at_start: bool,
+    /// Index of the nearest segment.
+    pub seg: usize,
 }
 
 /// The nearest point of `br` to `p`.
 pub(crate) fn branch_distance(br: &Branch, p: &Vec3) -> BranchDistance {
+    branch_distance_over(br, p, 0..br.points.len().saturating_sub(1))
+}
+
+/// The nearest point of `br` to `p` among the segments `segs` (ascending indices).
+#[inline]
+fn branch_distance_over(
+    br: &Branch,
+    p: &Vec3,
+    segs: impl Iterator<Item = usize>,
+) -> BranchDistance {
     let mut best = BranchDistance {
         full: Real::INFINITY,
         radial: Real::INFINITY,
         radius: 0.0,
         beyond: 0.0,
         at_start: false,
+        seg: 0,
     };
     let last = br.points.len().saturating_sub(2);
-    for i in 0..br.points.len().saturating_sub(1) {
+    for i in segs {
         let a = br.points[i];
         let seg = br.points[i + 1] - a;
         let len2 = seg.norm_squared().max(MIN_VAL);
@@ -59,6 +73,7 @@ pub(crate) fn branch_distance(br: &Branch, p: &Vec3) -> BranchDistance {
                 radius: br.radii[i] + (br.radii[i + 1] - br.radii[i]) * u,
                 beyond,
                 at_start: i == 0 && along < 0.0,
+                seg: i,
             };
         }
     }
@@ -95,6 +110,11 @@ pub struct ObstacleWall {
     /// Ratio of the mesh's inscribed radius to the centerline radius \[-\]
     /// (cos(π/N) for an N-gon tube; 1 for a mesh whose radii are inscribed already).
     pub inscribed: Real,
+    /// Largest |dR/ds| along the centerline \[-\]: the lumen clearance of a point changes by
+    /// at most (1 + this) times its displacement.
+    pub radius_slope: Real,
+    /// Segments near each grid cell, for [`ObstacleWall::check`].
+    grid: Arc<SegmentGrid>,
 }
 
 impl ObstacleWall {
@@ -102,10 +122,22 @@ impl ObstacleWall {
     /// cylinder and for test anatomies).
     pub fn tube(centerline: CenterlineGraph, sides: u32) -> Self {
         let mesh = tube_mesh(&centerline, sides);
+        let radius_slope = centerline
+            .branches
+            .iter()
+            .flat_map(|br| {
+                br.points
+                    .windows(2)
+                    .zip(br.radii.windows(2))
+                    .map(|(p, r)| (r[1] - r[0]).abs() / (p[1] - p[0]).norm().max(MIN_VAL))
+            })
+            .fold(0.0, Real::max);
         Self {
             mesh: Arc::new(mesh),
+            grid: Arc::new(SegmentGrid::new(&centerline)),
             centerline,
             inscribed: (std::f64::consts::PI / sides.max(3) as Real).cos(),
+            radius_slope,
         }
     }
 
@@ -120,7 +152,93 @@ impl ObstacleWall {
     }
 
     /// Classifies the point `p` for a body of bounding radius `a` \[m\].
+    ///
+    /// Inside the lumen only the segments the grid lists for `p`'s cell are tested (the
+    /// answer is the full scan's, `lumen_grid`); elsewhere every segment is.
     pub fn check(&self, p: &Vec3, a: Real) -> LumenCheck {
+        self.check_segment(p, a).0
+    }
+
+    /// [`ObstacleWall::check`], and the nearest segment of the branch giving the clearance
+    /// when inside.
+    pub(crate) fn check_segment(&self, p: &Vec3, a: Real) -> (LumenCheck, Option<SegmentRef>) {
+        if let Some(list) = self.grid.cell_of(p)
+            && let Some((c, seg)) = self.check_listed(list, p, a)
+        {
+            return (c, Some(seg));
+        }
+        self.check_full_segment(p, a)
+    }
+
+    /// For the straight path from `p` to `q` \[m\]: the larger distance of its two ends to
+    /// segment `seg` \[m\], the raw segment parameter of `q`'s foot \[-\] (outside \[0, 1\]
+    /// past an end), and the smaller inscribed radius of the segment's two ends \[m\].
+    ///
+    /// The set of points within ρ of a segment is convex: a straight path whose two ends are
+    /// within `radius − a` of the segment keeps a body of bounding radius `a` in that tube.
+    #[inline]
+    pub(crate) fn segment_tube(&self, seg: SegmentRef, p: &Vec3, q: &Vec3) -> (Real, Real, Real) {
+        let br = &self.centerline.branches[seg.branch as usize];
+        let k = seg.seg as usize;
+        let a = br.points[k];
+        let d = br.points[k + 1] - a;
+        let inv = 1.0 / d.norm_squared().max(MIN_VAL);
+        let foot = |x: &Vec3| {
+            let raw = (x - a).dot(&d) * inv;
+            ((x - (a + d * raw.clamp(0.0, 1.0))).norm(), raw)
+        };
+        let (dp, _) = foot(p);
+        let (dq, uq) = foot(q);
+        let r = br.radii[k].min(br.radii[k + 1]) * self.inscribed;
+        (dp.max(dq), uq, r)
+    }
+
+    /// `Some(Inside)` when the listed segments put `p` inside, `None` otherwise.
+    fn check_listed(
+        &self,
+        list: &[SegmentRef],
+        p: &Vec3,
+        a: Real,
+    ) -> Option<(LumenCheck, SegmentRef)> {
+        let mut best_clear = Real::NEG_INFINITY;
+        let mut best_seg = SegmentRef { branch: 0, seg: 0 };
+        let mut i = 0;
+        while i < list.len() {
+            let b = list[i].branch;
+            let mut j = i + 1;
+            while j < list.len() && list[j].branch == b {
+                j += 1;
+            }
+            let br = &self.centerline.branches[b as usize];
+            let d = branch_distance_over(br, p, list[i..j].iter().map(|s| s.seg as usize));
+            i = j;
+            let open_end = d.beyond > 0.0
+                && if d.at_start {
+                    br.parent.is_none()
+                } else {
+                    br.children.is_empty()
+                };
+            if open_end {
+                continue;
+            }
+            let clear = d.radius * self.inscribed - d.full.max(d.radial) - a;
+            if clear > best_clear {
+                best_clear = clear;
+                best_seg = SegmentRef {
+                    branch: b,
+                    seg: d.seg as u32,
+                };
+            }
+        }
+        (best_clear >= 0.0).then_some((LumenCheck::Inside(best_clear), best_seg))
+    }
+
+    /// [`ObstacleWall::check`] over every segment.
+    pub fn check_full(&self, p: &Vec3, a: Real) -> LumenCheck {
+        self.check_full_segment(p, a).0
+    }
+
+    fn check_full_segment(&self, p: &Vec3, a: Real) -> (LumenCheck, Option<SegmentRef>) {
         let mut best_clear = Real::NEG_INFINITY;
         let mut best = None;
         let mut exited = false;
@@ -144,16 +262,20 @@ impl ObstacleWall {
             let clear = r_in - d.full.max(d.radial) - a;
             if clear > best_clear {
                 best_clear = clear;
-                best = Some((b, r_in));
+                best = Some((b, r_in, d.seg));
             }
         }
         if best_clear >= 0.0 {
-            return LumenCheck::Inside(best_clear);
+            let seg = best.map(|(b, _, k)| SegmentRef {
+                branch: b as u32,
+                seg: k as u32,
+            });
+            return (LumenCheck::Inside(best_clear), seg);
         }
         if exited {
-            return LumenCheck::Exited;
+            return (LumenCheck::Exited, None);
         }
-        let (b, r_in) = best.unwrap_or((0, 0.0));
+        let (b, r_in, _) = best.unwrap_or((0, 0.0, 0));
         let br = &self.centerline.branches[b];
         let (axis_point, tangent) = nearest_on_branch(br, p);
         let off = p - axis_point;
@@ -163,12 +285,15 @@ impl ObstacleWall {
         } else {
             super::tube::perpendicular_of(&tangent)
         };
-        LumenCheck::Outside {
-            branch: b,
-            axis_point,
-            radial,
-            radius: r_in,
-        }
+        (
+            LumenCheck::Outside {
+                branch: b,
+                axis_point,
+                radial,
+                radius: r_in,
+            },
+            None,
+        )
     }
 
     /// A uniformly random point of the cross-section at (`branch`, `s`), at least `a` \[m\]
