@@ -34,11 +34,18 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         let mut sim = Simulation::new(&spec)?;
         let dt = sim.model().dt;
         let bare = measure(&mut sim, &spec, args.seconds, || Ok(Box::new(())))?;
-        let path = dir.join(format!("{}.csv", s.name));
+        // A new file per episode, as `run` and `batch` write them (re-truncating one file
+        // would time the file system freeing its blocks instead); removed after each scenario.
+        let scenario_dir = dir.join(s.name);
+        std::fs::create_dir_all(&scenario_dir)?;
+        let mut episode = 0u64;
         let written = measure(&mut sim, &spec, args.seconds, || {
+            episode += 1;
+            let path = scenario_dir.join(format!("{episode}.csv"));
             let f = std::io::BufWriter::with_capacity(1 << 20, std::fs::File::create(&path)?);
             Ok(Box::new(DatasetWriter::new(f, false)?))
         })?;
+        let _ = std::fs::remove_dir_all(&scenario_dir);
         println!(
             "{:<11} {:>14.0} {:>12.0} {:>16.0} {:>12.0}",
             s.name,

@@ -19,10 +19,52 @@ pub struct FlowBranch {
     tangents: Vec<Vec3>,
     /// Lumen radius at each point \[m\].
     radii: Vec<f64>,
+    /// Runs of consecutive segments with a sphere enclosing them (centre \[m\], radius \[m\],
+    /// first segment, one past the last), so that a projection skips every run that cannot
+    /// hold a closer point than the best so far.
+    chunks: Vec<Chunk>,
     /// Share of the inlet flow rate carried by this branch \[-\].
     pub fraction: f64,
     /// `fraction · R_in²` \[m²\]: the local mean speed is w(t) · scale / R(s)².
     pub scale: f64,
+}
+
+/// A run of segments and a sphere enclosing them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Chunk {
+    centre: Vec3,
+    /// Enclosing radius \[m\].
+    radius: f64,
+    start: usize,
+    end: usize,
+}
+
+/// Segments per chunk for a polyline of `n` segments (≈ √n: as many sphere tests as segment
+/// tests in the nearest chunk).
+fn chunk_len(n: usize) -> usize {
+    ((n as f64).sqrt().ceil() as usize).max(4)
+}
+
+/// The chunks of a polyline with `points`.
+fn chunks_of(points: &[Vec3]) -> Vec<Chunk> {
+    let n = points.len() - 1;
+    let len = chunk_len(n);
+    (0..n)
+        .step_by(len)
+        .map(|start| {
+            let end = (start + len).min(n);
+            let pts = &points[start..=end];
+            let centre = pts.iter().sum::<Vec3>() / pts.len() as f64;
+            let radius = pts.iter().map(|q| (q - centre).norm()).fold(0.0, f64::max);
+            Chunk {
+                centre,
+                // Rounding margin: the bound below must never exclude the true nearest.
+                radius: radius * (1.0 + 1e-12) + 1e-15,
+                start,
+                end,
+            }
+        })
+        .collect()
 }
 
 /// Where a point projects on one branch.
@@ -45,13 +87,21 @@ impl FlowBranch {
     #[inline]
     pub fn project(&self, p: &Vec3, branch: usize) -> BranchHit {
         let mut best = (f64::INFINITY, 0usize, 0.0);
-        for i in 0..self.dirs.len() {
-            let d = p - self.points[i];
-            let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
-            let e = d - self.dirs[i] * x;
-            let d2 = e.norm_squared();
-            if d2 < best.0 {
-                best = (d2, i, x);
+        // Chunks in order; one is skipped when its sphere's nearest point is no closer than
+        // the best segment so far (the result, first minimum by index, is the full scan's).
+        for c in &self.chunks {
+            let gap = (p - c.centre).norm() - c.radius;
+            if gap > 0.0 && gap * gap >= best.0 {
+                continue;
+            }
+            for i in c.start..c.end {
+                let d = p - self.points[i];
+                let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
+                let e = d - self.dirs[i] * x;
+                let d2 = e.norm_squared();
+                if d2 < best.0 {
+                    best = (d2, i, x);
+                }
             }
         }
         let (d2, i, x) = best;
@@ -146,6 +196,7 @@ pub fn build(graph: &CenterlineGraph, split: &Split) -> Result<Vec<FlowBranch>, 
         }
         tangents.push(dirs[n - 2]);
         out.push(FlowBranch {
+            chunks: chunks_of(&br.points),
             points: br.points.clone(),
             dirs,
             lens,
@@ -303,6 +354,46 @@ mod tests {
         let mut g = tree();
         g.branches[2].radii[1] = 0.0;
         assert!(build(&g, &Split::default()).is_err());
+    }
+
+    /// The chunked projection equals the plain scan of every segment (the definition of the
+    /// nearest point), on a wavy 200-segment branch and random points around it.
+    #[test]
+    fn chunked_projection_equals_the_full_scan() {
+        use rand::{Rng, SeedableRng};
+        let n = 201;
+        let points: Vec<Vec3> = (0..n)
+            .map(|i| {
+                let s = i as f64 * 1e-3;
+                Vec3::new(s, 2e-3 * (s * 40.0).sin(), 1e-3 * (s * 25.0).cos())
+            })
+            .collect();
+        let g = CenterlineGraph {
+            branches: vec![Branch::new(points.clone(), vec![1e-3; n])],
+        };
+        let b = build(&g, &Split::default()).unwrap();
+        assert!(b[0].chunks.len() > 5);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for _ in 0..2000 {
+            let p = Vec3::new(
+                rng.random_range(-0.02..0.22),
+                rng.random_range(-5e-3..5e-3),
+                rng.random_range(-5e-3..5e-3),
+            );
+            let mut best = (f64::INFINITY, 0usize);
+            for i in 0..n - 1 {
+                let d = p - points[i];
+                let seg = points[i + 1] - points[i];
+                let len = seg.norm();
+                let x = d.dot(&(seg / len)).clamp(0.0, len);
+                let d2 = (d - seg / len * x).norm_squared();
+                if d2 < best.0 {
+                    best = (d2, i);
+                }
+            }
+            let h = b[0].project(&p, 0);
+            assert!((h.distance - best.0.sqrt()).abs() <= 1e-15, "{p:?}");
+        }
     }
 
     #[test]
