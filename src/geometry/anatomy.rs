@@ -54,7 +54,8 @@ impl Anatomy {
                 };
                 let loaded = load_mesh(file, spec.units)?;
                 let centerline = mesh_centerline(spec, file, &loaded)?;
-                let mesh = Box::new(VesselMesh::from_loaded(loaded)?);
+                let mut mesh = Box::new(VesselMesh::from_loaded(loaded)?);
+                mesh.set_centerline(&centerline);
                 Ok(Anatomy::Mesh { mesh, centerline })
             }
         }

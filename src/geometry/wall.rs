@@ -78,6 +78,9 @@ pub struct WallCache {
     pub near: usize,
     /// Reused buffer (distances, triangles).
     pub scratch: Vec<(Real, u32)>,
+    /// The clearance ball of the last far proof (`u32::MAX` when none; see
+    /// `geometry::mesh::clearance`).
+    pub ball: u32,
     /// How many queries each level answered: far, same triangle, candidates, full BVH
     /// (diagnostics for benchmarks).
     pub levels: [u64; 4],
@@ -99,6 +102,7 @@ impl Default for WallCache {
             candidates: Vec::new(),
             near: 0,
             scratch: Vec::new(),
+            ball: u32::MAX,
             levels: [0; 4],
         }
     }

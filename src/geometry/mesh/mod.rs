@@ -25,6 +25,7 @@
 //!   Warned about: implausible size (bounding-box diagonal > 1 m or < 10 µm, median lumen
 //!   diameter < 10 µm), non-manifold edges, non-orientable parts, genus > 0.
 
+mod clearance;
 mod info;
 mod load;
 mod loaded;
@@ -39,6 +40,7 @@ mod vtk;
 mod vtk_blocks;
 mod weld;
 
+pub use clearance::{BALL_SPACING, BallProof, Clearance, NO_BALL};
 pub use info::{LoopInfo, MeshInfo, mesh_info};
 pub use load::{MeshFormat, RawMesh, parse_raw, read_raw};
 pub use loaded::{LoadedMesh, WELD_TOLERANCE, load_mesh, load_raw_mesh};

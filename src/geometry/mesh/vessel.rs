@@ -32,6 +32,8 @@ use parry3d_f64::shape::TriMesh;
 use serde::Serialize;
 
 use crate::error::MeshError;
+use crate::geometry::centerline::CenterlineGraph;
+use crate::geometry::mesh::clearance::{BallProof, Clearance, NO_BALL};
 use crate::geometry::mesh::triangle::{Feature, closest_point};
 use crate::geometry::mesh::{LoadedMesh, Opening, Units, load_mesh};
 use crate::geometry::{WallCache, WallSample};
@@ -86,6 +88,8 @@ pub struct VesselMesh {
     /// Warnings from loading and from the lumen estimate.
     pub warnings: Vec<String>,
     trimesh: TriMesh,
+    /// Certified empty balls along the centerline (the far field; empty without one).
+    clearance: Clearance,
     vertices: Vec<Vec3>,
     triangles: Vec<[u32; 3]>,
     face_normals: Vec<Vec3>,
@@ -162,6 +166,7 @@ impl VesselMesh {
             bbox,
             warnings: Vec::new(),
             trimesh,
+            clearance: Clearance::default(),
             vertices,
             triangles,
             face_normals,
@@ -182,6 +187,24 @@ impl VesselMesh {
         }
         vm.warnings = warnings;
         Ok(vm)
+    }
+
+    /// Certifies clearance balls along `centerline` (the far level of the queries; see
+    /// [`clearance`](super::clearance)). Costs one exact query per ball (spacing a quarter of
+    /// the local radius). Without it, far queries rely on the last exact distance alone.
+    pub fn set_centerline(&mut self, centerline: &CenterlineGraph) {
+        let mut cache = WallCache::default();
+        let clearance = Clearance::build(
+            centerline,
+            |c| self.query(c, &mut cache).distance,
+            |c| !self.exited(c),
+        );
+        self.clearance = clearance;
+    }
+
+    /// Number of clearance balls (0 until [`set_centerline`](Self::set_centerline)).
+    pub fn clearance_balls(&self) -> usize {
+        self.clearance.len()
     }
 
     /// Number of wall triangles.
@@ -214,19 +237,36 @@ impl VesselMesh {
             };
         }
         let moved = (p - cache.point).norm();
-        // Level 1: far.
-        if cache.distance > 0.0
-            && cache.distance - moved >= reach
-            && moved <= self.far_tolerance * cache.distance
-        {
-            cache.levels[0] += 1;
-            let estimate = cache.distance + cache.normal.dot(&(p - cache.point));
-            return WallSample {
-                distance: estimate,
-                normal: cache.normal,
-                closest: p - cache.normal * estimate,
-                far: true,
-            };
+        // Near: the last exact distance puts the wall within reach; no far proof can hold.
+        let near = cache.distance + moved < reach;
+        if !near {
+            // Level 1a: far by a clearance ball (walked along the centerline).
+            if cache.ball != NO_BALL {
+                match self.clearance.walk(cache.ball, p) {
+                    Some(b) => {
+                        cache.ball = b.ball;
+                        if b.bound >= reach {
+                            cache.levels[0] += 1;
+                            return ball_sample(p, &b, cache);
+                        }
+                    }
+                    None => cache.ball = NO_BALL,
+                }
+            }
+            // Level 1b: far by the last exact distance.
+            if cache.distance > 0.0
+                && cache.distance - moved >= reach
+                && moved <= self.far_tolerance * cache.distance
+            {
+                cache.levels[0] += 1;
+                let estimate = cache.distance + cache.normal.dot(&(p - cache.point));
+                return WallSample {
+                    distance: estimate,
+                    normal: cache.normal,
+                    closest: p - cache.normal * estimate,
+                    far: true,
+                };
+            }
         }
         // Level 2: the nearest few, proven closest by the cached lower bound on the rest.
         let k = cache.near.min(cache.candidates.len());
@@ -315,6 +355,16 @@ impl VesselMesh {
 
     /// Level 4: BVH search, then the candidate list for the next queries.
     fn full_query(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
+        // A clearance ball from scratch (the walk was lost, or never started).
+        if cache.ball == NO_BALL
+            && let Some(b) = self.clearance.find(p)
+        {
+            cache.ball = b.ball;
+            if b.bound >= reach {
+                cache.levels[0] += 1;
+                return ball_sample(p, &b, cache);
+            }
+        }
         cache.levels[3] += 1;
         // Near the last closest triangle, its distance bounds the nearest from above: every
         // triangle within 1.5× that bound, found by one box query, contains the nearest, and
@@ -337,27 +387,15 @@ impl VesselMesh {
             return WallSample::far();
         };
         cache.anchor = *p;
-        // Far from the wall: the far level will serve the next queries; no list needed.
-        if d0 >= 2.0 * reach {
-            let (_, s) = self.sample(p, t as usize);
-            cache.triangle = t;
-            cache.point = *p;
-            cache.distance = s.distance;
-            cache.normal = s.normal;
-            cache.closest = s.closest;
-            cache.candidates.clear();
-            cache.near = 0;
-            cache.margin = -1.0;
-            cache.second = Real::NAN;
-            cache.second_outside = Real::NAN;
-            return WallSample { far: true, ..s };
-        }
         // Candidates: every triangle within d0 + 2m, m = d0/4, else d0/32 when that region
         // holds too many triangles (a point far from a finely meshed wall: there the list
-        // would cost more than the BVH, and none is kept).
-        for bound in [1.5 * d0, d0 * (1.0 + 1.0 / 16.0)] {
-            if let Some(s) = self.collect_candidates(p, bound, cache) {
-                return s;
+        // would cost more than the BVH, and none is kept). Far from the wall (d0 ≥ 2·reach)
+        // the far level serves the next queries: no list at all.
+        if d0 < 2.0 * reach {
+            for bound in [1.5 * d0, d0 * (1.0 + 1.0 / 16.0)] {
+                if let Some(s) = self.collect_candidates(p, bound, cache) {
+                    return s;
+                }
             }
         }
         let (_, s) = self.sample(p, t as usize);
@@ -371,7 +409,10 @@ impl VesselMesh {
         cache.margin = -1.0;
         cache.second = Real::NAN;
         cache.second_outside = Real::NAN;
-        s
+        WallSample {
+            far: d0 >= 2.0 * reach,
+            ..s
+        }
     }
 
     /// Collects every triangle within `bound` of `p` (which must be at least the distance to
@@ -534,6 +575,18 @@ impl VesselMesh {
             p95: pick(0.95),
             samples: d.len(),
         })
+    }
+}
+
+/// The far sample a clearance ball proves (distance estimate r − ρ, radial normal).
+#[inline]
+fn ball_sample(p: &Vec3, b: &BallProof, cache: &WallCache) -> WallSample {
+    let normal = b.normal.unwrap_or(cache.normal);
+    WallSample {
+        distance: b.estimate,
+        normal,
+        closest: p - normal * b.estimate,
+        far: true,
     }
 }
 
