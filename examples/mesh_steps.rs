@@ -76,6 +76,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         steps as f64 / wall,
         levels
     );
+    if let endonav::geometry::Anatomy::Mesh { mesh, .. } = &sim.model().anatomy {
+        println!(
+            "{} triangles, {} clearance balls, cells (count, min height): {:?}",
+            mesh.triangle_count(),
+            mesh.clearance_balls(),
+            mesh.cells().map(|c| c.coverage())
+        );
+    }
     let d = sim.data();
     println!("final t = {:.4} s, position {:?}, velocity {:?}", d.t, d.position, d.velocity);
     Ok(())

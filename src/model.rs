@@ -79,10 +79,12 @@ impl Model {
     }
 
     /// Like [`Model::compile`] with an anatomy that is already built (e.g. shared by a batch).
-    pub fn compile_with(spec: &Spec, anatomy: Anatomy) -> Result<Self, SpecError> {
+    pub fn compile_with(spec: &Spec, mut anatomy: Anatomy) -> Result<Self, SpecError> {
         spec.validate()?;
         let (robot, fluid, wall, on) = (&spec.robot, &spec.fluid, &spec.wall, &spec.forces);
         let r = robot.radius;
+        // The reach `integrate::advance` queries the wall with (contact level of mesh walls).
+        anatomy.prepare_queries(2.0 * r);
         let volume = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
         let density = robot.tau_m * robot.rho_magnetic + (1.0 - robot.tau_m) * robot.rho_polymer;
         let mass = density * volume;

@@ -82,6 +82,15 @@ impl Anatomy {
         }
     }
 
+    /// Prepares the wall queries for a robot that queries with `reach` \[m\] (twice its
+    /// radius, as the integrator does): precomputes a mesh's certified face cells (exact
+    /// contact queries in four dot products). Nothing to do for the analytic cylinder.
+    pub fn prepare_queries(&mut self, reach: Real) {
+        if let Anatomy::Mesh { mesh, .. } = self {
+            mesh.prepare_contact(reach);
+        }
+    }
+
     /// Whether the point has left the domain through an inlet or outlet.
     #[inline]
     pub fn exited(&self, p: &Vec3) -> bool {

@@ -81,6 +81,9 @@ pub struct WallCache {
     /// The clearance ball of the last far proof (`u32::MAX` when none; see
     /// `geometry::mesh::clearance`).
     pub ball: u32,
+    /// The triangle whose certified cell held the last exact query (`u32::MAX` when none; see
+    /// `geometry::mesh::cells`).
+    pub cell: u32,
     /// How many queries each level answered: far, same triangle, candidates, full BVH
     /// (diagnostics for benchmarks).
     pub levels: [u64; 4],
@@ -103,6 +106,7 @@ impl Default for WallCache {
             near: 0,
             scratch: Vec::new(),
             ball: u32::MAX,
+            cell: u32::MAX,
             levels: [0; 4],
         }
     }

@@ -25,6 +25,7 @@
 //!   Warned about: implausible size (bounding-box diagonal > 1 m or < 10 µm, median lumen
 //!   diameter < 10 µm), non-manifold edges, non-orientable parts, genus > 0.
 
+mod cells;
 mod clearance;
 mod info;
 mod load;
@@ -40,6 +41,7 @@ mod vtk;
 mod vtk_blocks;
 mod weld;
 
+pub use cells::{Cells, NO_CELL};
 pub use clearance::{BALL_SPACING, BallProof, Clearance, NO_BALL};
 pub use info::{LoopInfo, MeshInfo, mesh_info};
 pub use load::{MeshFormat, RawMesh, parse_raw, read_raw};

@@ -34,6 +34,7 @@ use serde::Serialize;
 use crate::error::MeshError;
 use crate::geometry::centerline::CenterlineGraph;
 use crate::geometry::mesh::clearance::{BallProof, Clearance, NO_BALL};
+use crate::geometry::mesh::cells::{Cells, NO_CELL};
 use crate::geometry::mesh::triangle::{Feature, closest_point};
 use crate::geometry::mesh::{LoadedMesh, Opening, Units, load_mesh};
 use crate::geometry::{WallCache, WallSample};
@@ -90,6 +91,8 @@ pub struct VesselMesh {
     trimesh: TriMesh,
     /// Certified empty balls along the centerline (the far field; empty without one).
     clearance: Clearance,
+    /// Certified face cells (the contact level; `None` until prepared).
+    cells: Option<Cells>,
     vertices: Vec<Vec3>,
     triangles: Vec<[u32; 3]>,
     face_normals: Vec<Vec3>,
@@ -167,6 +170,7 @@ impl VesselMesh {
             warnings: Vec::new(),
             trimesh,
             clearance: Clearance::default(),
+            cells: None,
             vertices,
             triangles,
             face_normals,
@@ -200,6 +204,29 @@ impl VesselMesh {
             |c| !self.exited(c),
         );
         self.clearance = clearance;
+    }
+
+    /// Precomputes the certified face cells up to height `reach` \[m\] (level 0 of the
+    /// queries; see [`cells`](super::cells)): pass the reach the simulation queries with
+    /// (twice the robot radius). Costs about one BVH box query per triangle.
+    pub fn prepare_contact(&mut self, reach: Real) {
+        if self.cells.as_ref().is_some_and(|c| c.target == reach) || !(reach > 0.0) {
+            return;
+        }
+        let bvh = self.trimesh.bvh();
+        let cells = Cells::build(
+            &self.vertices,
+            &self.triangles,
+            &self.planes,
+            reach.min(Real::MAX),
+            |aabb, out| out.extend(bvh.intersect_aabb(aabb)),
+        );
+        self.cells = Some(cells);
+    }
+
+    /// The certified face cells, once [`prepare_contact`](Self::prepare_contact) built them.
+    pub fn cells(&self) -> Option<&Cells> {
+        self.cells.as_ref()
     }
 
     /// Number of clearance balls (0 until [`set_centerline`](Self::set_centerline)).
@@ -236,6 +263,35 @@ impl VesselMesh {
                 far: false,
             };
         }
+        // Level 0: the certified cell of the last nearest face (or its neighbour).
+        if let Some(cells) = &self.cells
+            && cache.cell != NO_CELL
+        {
+            if let Some((t, h)) = cells.locate(cache.cell, p) {
+                cache.cell = t;
+                cache.levels[1] += 1;
+                let n = cells.normal(t);
+                return WallSample {
+                    distance: h,
+                    normal: n,
+                    closest: p - n * h,
+                    far: false,
+                };
+            }
+            cache.cell = NO_CELL;
+        }
+        let s = self.levels_1_to_4(p, reach, cache);
+        if let Some(cells) = &self.cells
+            && !s.far
+            && cells.height_in(cache.triangle, p).is_some()
+        {
+            cache.cell = cache.triangle;
+        }
+        s
+    }
+
+    /// Levels 1–4 (module docs).
+    fn levels_1_to_4(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
         let moved = (p - cache.point).norm();
         // Near: the last exact distance puts the wall within reach; no far proof can hold.
         let near = cache.distance + moved < reach;
@@ -287,6 +343,7 @@ impl VesselMesh {
             }
             if bd <= bound {
                 cache.levels[1] += 1;
+                cache.triangle = best as u32;
                 return self.signed(p, best, bq, bf);
             }
         }
