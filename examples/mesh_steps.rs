@@ -5,7 +5,8 @@
 //!
 //! Episodes restart (seed 0) when they end, as in `benches/steps.rs`. Under callgrind, the
 //! instructions of one step are the difference between two runs of different `STEPS`
-//! divided by the difference (setup and mesh loading cancel).
+//! divided by the difference; or, exactly, with `--toggle-collect=mesh_steps::run` (only the
+//! stepping loop is counted: divide by `STEPS`).
 
 use std::time::Instant;
 
@@ -37,7 +38,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|(a, b)| (a.as_str(), b.as_str()))
         .collect();
     let spec = Spec::from_toml_layers(&refs)?;
+    let t0 = Instant::now();
     let mut sim = Simulation::new(&spec)?;
+    let setup = t0.elapsed().as_secs_f64();
     let mut controller = spec.controller.scripted();
     let path = std::env::temp_dir().join(format!("mesh_steps_{}.csv", std::process::id()));
     let mut sink: Box<dyn RecordSink> = if csv {
@@ -47,6 +50,39 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Box::new(())
     };
     let start = Instant::now();
+    let (episodes, levels) = run(&mut sim, &mut controller, sink.as_mut(), steps)?;
+    drop(sink);
+    let wall = start.elapsed().as_secs_f64();
+    let _ = std::fs::remove_file(&path);
+    println!(
+        "{name} {} {steps} steps in {episodes} episodes: {wall:.3} s, {:.0} steps/s, \
+         cache levels (far, same/cell, candidates, bvh) {:?}; setup {setup:.3} s",
+        if csv { "csv" } else { "bare" },
+        steps as f64 / wall,
+        levels
+    );
+    if let endonav::geometry::Anatomy::Mesh { mesh, .. } = &sim.model().anatomy {
+        println!(
+            "{} triangles, {} clearance balls, cells (count, min height): {:?}",
+            mesh.triangle_count(),
+            mesh.clearance_balls(),
+            mesh.cells().map(|c| c.coverage())
+        );
+    }
+    let d = sim.data();
+    println!("final t = {:.4} s, position {:?}, velocity {:?}", d.t, d.position, d.velocity);
+    Ok(())
+}
+
+/// The stepping loop (a separate function for `callgrind --toggle-collect`): returns the
+/// episodes run and the wall-cache level counts summed over them.
+#[inline(never)]
+fn run(
+    sim: &mut Simulation,
+    controller: &mut dyn Controller,
+    sink: &mut dyn RecordSink,
+    steps: u64,
+) -> Result<(u64, [u64; 4]), Box<dyn std::error::Error>> {
     let mut obs = sim.reset(0);
     controller.reset(0);
     let mut episodes = 1;
@@ -65,26 +101,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             obs = sim.observation();
         }
     }
-    drop(sink);
     add(&sim.data().wall_cache.levels);
-    let wall = start.elapsed().as_secs_f64();
-    let _ = std::fs::remove_file(&path);
-    println!(
-        "{name} {} {steps} steps in {episodes} episodes: {wall:.3} s, {:.0} steps/s, \
-         cache levels (far, same, candidates, bvh) {:?}",
-        if csv { "csv" } else { "bare" },
-        steps as f64 / wall,
-        levels
-    );
-    if let endonav::geometry::Anatomy::Mesh { mesh, .. } = &sim.model().anatomy {
-        println!(
-            "{} triangles, {} clearance balls, cells (count, min height): {:?}",
-            mesh.triangle_count(),
-            mesh.clearance_balls(),
-            mesh.cells().map(|c| c.coverage())
-        );
-    }
-    let d = sim.data();
-    println!("final t = {:.4} s, position {:?}, velocity {:?}", d.t, d.position, d.velocity);
-    Ok(())
+    Ok((episodes, levels))
 }

@@ -32,6 +32,9 @@ use crate::math::{Real, Vec3, to_parry};
 /// (binary STL) leave "coplanar" neighbours folded by ~1e-7 of their size.
 pub const TOLERANCE: Real = 1e-6;
 
+/// Most cells a query walks through from the last one.
+pub const HOPS: usize = 4;
+
 /// No cell (index sentinel).
 pub const NO_CELL: u32 = u32::MAX;
 
@@ -144,10 +147,16 @@ impl Cells {
                     cell.c[k] = plane.1 / len;
                 }
                 cell.count = 3;
+                // Every cell point lies within `target` of t's box (its foot is in t), so this
+                // one box query holds every triangle any certification below needs.
+                let tlo = bottom[0].inf(&bottom[1]).inf(&bottom[2]) - Vec3::repeat(2.0 * target);
+                let thi = bottom[0].sup(&bottom[1]).sup(&bottom[2]) + Vec3::repeat(2.0 * target);
+                row.clear();
+                boxes_near(&Aabb::new(to_parry(&tlo), to_parry(&thi)), &mut row);
                 let mut h = target;
                 let mut tries = 0;
                 while tries < 5 {
-                    match ctx.certify(&cell, h, tol, i, &mut row, &mut boxes_near) {
+                    match ctx.certify(&cell, h, tol, i, &row) {
                         Verdict::Certified => {
                             cell.height = h;
                             break;
@@ -195,24 +204,28 @@ impl Cells {
         Some(h)
     }
 
-    /// Finds the cell holding `p` from cell `t`: `t` itself, or the triangle beyond the side
-    /// plane `p` is farthest outside of. Returns the cell and the distance h.
+    /// Finds the cell holding `p` from cell `t`: `t` itself, or walking (at most [`HOPS`]
+    /// times) to the triangle beyond the side plane `p` is farthest outside of. Returns the
+    /// cell and the distance h.
     #[inline]
     pub fn locate(&self, t: u32, p: &Vec3) -> Option<(u32, Real)> {
-        let c = self.cells.get(t as usize)?;
-        let (mut worst, mut k) = (0.0, usize::MAX);
-        for j in 0..c.count as usize {
-            let g = c.m[j].dot(p) - c.c[j];
-            if g < worst {
-                (worst, k) = (g, j);
+        let mut t = t;
+        for _ in 0..HOPS {
+            let c = self.cells.get(t as usize)?;
+            let (mut worst, mut k) = (0.0, usize::MAX);
+            for j in 0..c.count as usize {
+                let g = c.m[j].dot(p) - c.c[j];
+                if g < worst {
+                    (worst, k) = (g, j);
+                }
             }
+            if k == usize::MAX {
+                let h = c.n.dot(p) - c.off;
+                return (h >= 0.0 && h <= c.height).then_some((t, h));
+            }
+            t = c.across[k];
         }
-        if k == usize::MAX {
-            let h = c.n.dot(p) - c.off;
-            return (h >= 0.0 && h <= c.height).then_some((t, h));
-        }
-        let u = c.across[k];
-        self.height_in(u, p).map(|h| (u, h))
+        None
     }
 
     /// The unit inward normal of triangle `t`.
@@ -269,8 +282,7 @@ impl Context<'_> {
         h: Real,
         tol: Real,
         me: usize,
-        row: &mut Vec<u32>,
-        boxes_near: &mut impl FnMut(&Aabb, &mut Vec<u32>),
+        row: &[u32],
     ) -> Verdict {
         let corners = cell_vertices(cell, h, tol);
         if corners.len() < 4 {
@@ -280,13 +292,7 @@ impl Context<'_> {
             (Vec3::repeat(Real::INFINITY), Vec3::repeat(Real::NEG_INFINITY)),
             |(lo, hi), v| (lo.inf(v), hi.sup(v)),
         );
-        row.clear();
-        let reach = Vec3::repeat(h);
-        boxes_near(
-            &Aabb::new(to_parry(&(lo - reach)), to_parry(&(hi + reach))),
-            row,
-        );
-        for &u in row.iter() {
+        for &u in row {
             let u = u as usize;
             if u == me {
                 continue;

@@ -30,19 +30,25 @@ pub const BALL_SPACING: Real = 0.25;
 /// No ball (a `u32` index sentinel).
 pub const NO_BALL: u32 = u32::MAX;
 
+/// One certified ball.
+#[derive(Clone, Copy, Debug)]
+struct Ball {
+    /// Centre \[m\].
+    centre: Vec3,
+    /// Unit branch tangent at the centre \[-\].
+    tangent: Vec3,
+    /// Certified empty radius (exact wall distance at the centre) \[m\].
+    radius: Real,
+    /// Half the spacing to the neighbours along the branch \[m\].
+    half: Real,
+    /// Previous and next ball on the same branch ([`NO_BALL`] at the ends or gaps).
+    links: [u32; 2],
+}
+
 /// The clearance balls of a mesh (empty when the mesh has no centerline).
 #[derive(Clone, Default)]
 pub struct Clearance {
-    /// Ball centres \[m\].
-    centres: Vec<Vec3>,
-    /// Certified empty radii (exact wall distance at the centre) \[m\].
-    radii: Vec<Real>,
-    /// Unit branch tangents at the centres \[-\].
-    tangents: Vec<Vec3>,
-    /// Half the spacing to the neighbours along the branch \[m\].
-    half: Vec<Real>,
-    /// Previous and next ball on the same branch ([`NO_BALL`] at the ends or gaps).
-    links: Vec<[u32; 2]>,
+    balls: Vec<Ball>,
     /// BVH over the balls' bounding boxes (for lookups from scratch).
     bvh: Option<Bvh>,
 }
@@ -84,19 +90,22 @@ impl Clearance {
                 let step = (BALL_SPACING * radius).max(length * 1e-5);
                 let d = distance(&point);
                 if d > 0.0 && inside(&point) {
-                    let i = c.centres.len() as u32;
-                    c.centres.push(point);
-                    c.radii.push(d);
-                    c.tangents.push(tangent);
-                    c.half.push(step / 2.0);
-                    c.links.push([NO_BALL, NO_BALL]);
+                    let i = c.balls.len() as u32;
+                    c.balls.push(Ball {
+                        centre: point,
+                        tangent,
+                        radius: d,
+                        half: step / 2.0,
+                        links: [NO_BALL, NO_BALL],
+                    });
                     if prev != NO_BALL {
-                        c.links[prev as usize][1] = i;
-                        c.links[i as usize][0] = prev;
+                        c.balls[prev as usize].links[1] = i;
+                        c.balls[i as usize].links[0] = prev;
                         // Half the actual spacing on each side.
                         let h = (s - prev_s) / 2.0;
-                        c.half[prev as usize] = c.half[prev as usize].max(h);
-                        c.half[i as usize] = h;
+                        let pb = &mut c.balls[prev as usize];
+                        pb.half = pb.half.max(h);
+                        c.balls[i as usize].half = h;
                     }
                     prev = i;
                     prev_s = s;
@@ -109,15 +118,14 @@ impl Clearance {
                 s = (s + step).min(length);
             }
         }
-        if !c.centres.is_empty() {
+        if !c.balls.is_empty() {
             let boxes: Vec<Aabb> = c
-                .centres
+                .balls
                 .iter()
-                .zip(&c.radii)
-                .map(|(p, r)| {
+                .map(|b| {
                     Aabb::new(
-                        to_parry(&(p - Vec3::repeat(*r))),
-                        to_parry(&(p + Vec3::repeat(*r))),
+                        to_parry(&(b.centre - Vec3::repeat(b.radius))),
+                        to_parry(&(b.centre + Vec3::repeat(b.radius))),
                     )
                 })
                 .collect();
@@ -128,41 +136,52 @@ impl Clearance {
 
     /// Number of balls.
     pub fn len(&self) -> usize {
-        self.centres.len()
+        self.balls.len()
     }
 
     /// Whether there are no balls.
     pub fn is_empty(&self) -> bool {
-        self.centres.is_empty()
+        self.balls.is_empty()
     }
 
-    /// Walks from ball `start` along its branch to the ball whose slab holds `p` and returns
-    /// what it proves there; `None` when `start` is not a ball or `p` is beyond the end of its
-    /// branch run (the caller then looks a ball up with [`find`](Self::find)).
+    /// Walks from ball `start` along its branch to the ball whose slab holds `p`; `None` when
+    /// `start` is not a ball or `p` is beyond the end of its branch run (the caller then looks
+    /// a ball up with [`find`](Self::find)).
     #[inline]
-    pub fn walk(&self, start: u32, p: &Vec3) -> Option<BallProof> {
-        let mut b = start as usize;
-        if b >= self.centres.len() {
-            return None;
-        }
+    pub fn walk(&self, start: u32, p: &Vec3) -> Option<u32> {
+        let mut b = start;
         // A few slabs per query at most (a query moves far less than the spacing).
         for _ in 0..64 {
-            let along = (p - self.centres[b]).dot(&self.tangents[b]);
-            let h = self.half[b];
-            let k = if along > h {
+            let ball = self.balls.get(b as usize)?;
+            let along = (p - ball.centre).dot(&ball.tangent);
+            let k = if along > ball.half {
                 1
-            } else if along < -h {
+            } else if along < -ball.half {
                 0
             } else {
-                return Some(self.prove(b, p));
+                return Some(b);
             };
-            let next = self.links[b][k];
-            if next == NO_BALL {
-                return None;
-            }
-            b = next as usize;
+            b = ball.links[k];
         }
         None
+    }
+
+    /// The far sample ball `b` proves at `p` for `reach` \[m\]: the distance estimate r − ρ
+    /// and the radial normal (`None` on the branch line), or `None` when the certified bound
+    /// r − |p − c| is below `reach`.
+    #[inline]
+    pub fn far(&self, b: u32, p: &Vec3, reach: Real) -> Option<(Real, Option<Vec3>)> {
+        let ball = self.balls.get(b as usize)?;
+        let v = p - ball.centre;
+        let d2 = v.norm_squared();
+        let lim = ball.radius - reach;
+        if !(lim > 0.0 && d2 <= lim * lim) {
+            return None;
+        }
+        let along = v.dot(&ball.tangent);
+        let radial = v - ball.tangent * along;
+        let rho = radial.norm();
+        Some((ball.radius - rho, (rho > MIN_VAL).then(|| -radial / rho)))
     }
 
     /// The best ball for `p` among those whose box contains it, if any proves a positive bound.
@@ -177,18 +196,16 @@ impl Clearance {
     }
 
     /// The proof of ball `b` at `p`.
-    #[inline]
     fn prove(&self, b: usize, p: &Vec3) -> BallProof {
-        let v = p - self.centres[b];
-        let along = v.dot(&self.tangents[b]);
-        let radial = v - self.tangents[b] * along;
-        let rho2 = radial.norm_squared();
-        let rho = rho2.sqrt();
-        let r = self.radii[b];
+        let ball = &self.balls[b];
+        let v = p - ball.centre;
+        let along = v.dot(&ball.tangent);
+        let radial = v - ball.tangent * along;
+        let rho = radial.norm();
         BallProof {
             ball: b as u32,
-            bound: r - (rho2 + along * along).sqrt(),
-            estimate: r - rho,
+            bound: ball.radius - v.norm(),
+            estimate: ball.radius - rho,
             normal: (rho > MIN_VAL).then(|| -radial / rho),
         }
     }
@@ -222,8 +239,10 @@ mod tests {
         for i in 0..200 {
             let p = Vec3::new(5e-5 * i as Real, 3e-4 * (i as Real * 0.1).sin(), 1e-4);
             let exact = 1e-3 - (p.y * p.y + p.z * p.z).sqrt();
-            let proof = c.walk(ball, &p).unwrap();
-            ball = proof.ball;
+            ball = c.walk(ball, &p).unwrap();
+            let proof = c.prove(ball as usize, &p);
+            let far = c.far(ball, &p, 0.0).unwrap();
+            assert_eq!(far.0, proof.estimate);
             assert!(proof.bound <= exact + 1e-15);
             assert!((proof.estimate - exact).abs() < 1e-15);
             // The walk stops at the slab holding p: the bound is within ½·spacing of exact.

@@ -254,6 +254,7 @@ impl VesselMesh {
     /// the answer may come from the cache alone, flagged [`WallSample::far`] (see the module
     /// docs). Callers pass the largest distance at which they need the exact wall, e.g. the
     /// robot radius plus the electrostatic cutoff.
+    #[inline]
     pub fn query_within(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
         if !crate::math::is_finite(p) {
             return WallSample {
@@ -280,6 +281,25 @@ impl VesselMesh {
             }
             cache.cell = NO_CELL;
         }
+        // Level 1a: far by a clearance ball, walked along the centerline from the last one.
+        if cache.ball != NO_BALL {
+            match self.clearance.walk(cache.ball, p) {
+                Some(b) => {
+                    cache.ball = b;
+                    if let Some((estimate, normal)) = self.clearance.far(b, p, reach) {
+                        cache.levels[0] += 1;
+                        let normal = normal.unwrap_or(cache.normal);
+                        return WallSample {
+                            distance: estimate,
+                            normal,
+                            closest: p - normal * estimate,
+                            far: true,
+                        };
+                    }
+                }
+                None => cache.ball = NO_BALL,
+            }
+        }
         let s = self.levels_1_to_4(p, reach, cache);
         if let Some(cells) = &self.cells
             && !s.far
@@ -291,24 +311,12 @@ impl VesselMesh {
     }
 
     /// Levels 1–4 (module docs).
+    #[inline(never)]
     fn levels_1_to_4(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
         let moved = (p - cache.point).norm();
         // Near: the last exact distance puts the wall within reach; no far proof can hold.
         let near = cache.distance + moved < reach;
         if !near {
-            // Level 1a: far by a clearance ball (walked along the centerline).
-            if cache.ball != NO_BALL {
-                match self.clearance.walk(cache.ball, p) {
-                    Some(b) => {
-                        cache.ball = b.ball;
-                        if b.bound >= reach {
-                            cache.levels[0] += 1;
-                            return ball_sample(p, &b, cache);
-                        }
-                    }
-                    None => cache.ball = NO_BALL,
-                }
-            }
             // Level 1b: far by the last exact distance.
             if cache.distance > 0.0
                 && cache.distance - moved >= reach
