@@ -1,7 +1,10 @@
 //! Runs a scenario for a fixed number of steps on the analytic cylinder or on a mesh, for
 //! instruction counts (callgrind) and steps/s of the wall query in the full simulator.
 //!
-//! `cargo run --release --example mesh_steps -- SCENARIO STEPS [bare|csv] [MESH [UNITS]]`
+//! `cargo run --release --example mesh_steps -- SCENARIO STEPS [bare|csv] [MESH [UNITS [auto]]]`
+//!
+//! A mesh not in the paper's frame (any UNITS but m, or `auto`) starts and aims on its own
+//! centerline (`task.start = task.target = "auto"`).
 //!
 //! Episodes restart (seed 0) when they end, as in `benches/steps.rs`. Under callgrind, the
 //! instructions of one step are the difference between two runs of different `STEPS`
@@ -16,7 +19,7 @@ use endonav::{Simulation, Spec};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: mesh_steps SCENARIO STEPS [bare|csv] [MESH [UNITS]]";
+    let usage = "usage: mesh_steps SCENARIO STEPS [bare|csv] [MESH [UNITS [auto]]]";
     let name = args.first().ok_or(usage)?;
     let steps: u64 = args.get(1).ok_or(usage)?.parse()?;
     let csv = args.get(2).is_some_and(|m| m == "csv");
@@ -25,7 +28,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if let Some(mesh) = args.get(3) {
         let units = args.get(4).map_or("m", String::as_str);
         let mut layer = format!("[anatomy]\nkind = \"mesh\"\nfile = {mesh:?}\nunits = {units:?}\n");
-        if units != "m" {
+        if units != "m" || args.get(5).is_some_and(|a| a == "auto") {
             // A real mesh is not in the paper's frame: start and target on its centerline.
             layer += "[task]\nstart = \"auto\"\ntarget = \"auto\"\n";
             layers.insert(0, ("anatomy".to_string(), layer));
@@ -70,7 +73,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     let d = sim.data();
-    println!("final t = {:.4} s, position {:?}, velocity {:?}", d.t, d.position, d.velocity);
+    println!(
+        "final t = {:.4} s, position {:?}, velocity {:?}",
+        d.t, d.position, d.velocity
+    );
     Ok(())
 }
 

@@ -691,3 +691,130 @@ fn cached_queries_equal_cold_ones_on_real_meshes() {
         }
     }
 }
+
+/// Compares prepared queries (cells, clearance balls, as the simulator runs them) with cold
+/// exact ones along `path`: non-far answers must equal the exact distance within 1e-9 m
+/// (the cells' certificate tolerance, `geometry::mesh::cells::TOLERANCE` × a triangle edge)
+/// and its normal; far answers must have the exact wall at least `reach` away (the balls'
+/// certificate). Returns (far answers, answers from level 1 = cell or nearest few).
+fn prepared_equals_cold(
+    anatomy: &endonav::geometry::Anatomy,
+    reach: f64,
+    path: impl Iterator<Item = Vec3>,
+) -> (usize, u64) {
+    let endonav::geometry::Anatomy::Mesh { mesh, .. } = anatomy else {
+        panic!("not a mesh anatomy");
+    };
+    let mut cache = WallCache::default();
+    let (mut far, mut normal_ties, mut n) = (0, 0, 0);
+    for p in path {
+        let s = anatomy.query_within(&p, reach, &mut cache);
+        let cold = mesh.query(&p, &mut WallCache::default());
+        n += 1;
+        if s.far {
+            far += 1;
+            assert!(
+                cold.distance >= reach,
+                "far at {p:?}: exact {}",
+                cold.distance
+            );
+        } else {
+            assert!(
+                (s.distance - cold.distance).abs() <= 1e-9,
+                "at {p:?}: prepared {} exact {}",
+                s.distance,
+                cold.distance
+            );
+            // Where two faces tie, either normal is right.
+            if (s.normal - cold.normal).norm() > 1e-6 {
+                normal_ties += 1;
+            }
+        }
+    }
+    assert!(
+        normal_ties * 1000 <= n,
+        "{normal_ties} normal mismatches in {n}"
+    );
+    (far, cache.levels[1])
+}
+
+#[test]
+fn prepared_queries_are_exact_in_cells_and_certified_far() {
+    // The shipped cylinder as the simulator compiles it, prepared for r = 250 µm (reach
+    // 0.5 mm): every triangle gets a cell 0.5 mm high (the cells are certified at that height
+    // on a convex tube), and the centerline one ball per R/4.
+    use endonav::geometry::{Anatomy, AnatomySpec};
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/cylinder.stl");
+    let spec: AnatomySpec = toml::from_str(&format!("kind = \"mesh\"\nfile = {file:?}\n")).unwrap();
+    let mut anatomy = Anatomy::compile(&spec).unwrap();
+    let reach = 0.5e-3;
+    anatomy.prepare_queries(reach);
+    let Anatomy::Mesh { mesh, .. } = &anatomy else {
+        panic!("not a mesh anatomy");
+    };
+    let (with_cells, lowest) = mesh.cells().unwrap().coverage();
+    assert_eq!(with_cells, mesh.triangle_count());
+    assert_eq!(lowest, reach);
+    // 0.5 m / (1.5 mm / 4) + 1 balls.
+    assert_eq!(mesh.clearance_balls(), 1335);
+    // At 10 cm/s along x (RK4-like: 4 points per 0.2 ms), the offset from the axis swinging
+    // between the axis and 1.25 mm (robot resting on the wall) around the floor.
+    let path = (0..20_000).map(|i| {
+        let t = (i / 4) as f64 * 2e-4 + (i % 4) as f64 * 2e-4 / 3.0;
+        let rho = 1.25e-3 * (0.5 + 0.5 * (t * 3.0).cos());
+        let a = -std::f64::consts::FRAC_PI_2 + 0.3 * (t * 5.0).sin();
+        Vec3::new(0.05 + 0.1 * t, rho * a.cos(), 1.5e-3 + rho * a.sin())
+    });
+    let (far, level1) = prepared_equals_cold(&anatomy, reach, path);
+    // Both regimes are exercised: far on the way through the axis, cells near the wall.
+    assert!(far > 5_000, "far {far}");
+    assert!(level1 > 5_000, "cell/nearest-few {level1}");
+}
+
+#[test]
+fn prepared_queries_are_exact_on_a_real_mesh() {
+    // The aorta (mm) with its extracted centerline, prepared for r = 250 µm: a random walk
+    // from inside the inlet, as in `cached_queries_equal_cold_ones_on_real_meshes`.
+    use endonav::geometry::{Anatomy, AnatomySpec};
+    let Some(path) = shared("vmtk-test-data/aorta-surface-open-ends.stl") else {
+        return;
+    };
+    let spec: AnatomySpec = toml::from_str(&format!(
+        "kind = \"mesh\"\nfile = {:?}\nunits = \"mm\"\n",
+        path.display().to_string()
+    ))
+    .unwrap();
+    let mut anatomy = Anatomy::compile(&spec).unwrap();
+    anatomy.prepare_queries(0.5e-3);
+    let Anatomy::Mesh { mesh, .. } = &anatomy else {
+        panic!("not a mesh anatomy");
+    };
+    // One ball per ¼ local radius along every branch: at least length / (¼ largest radius)
+    // per branch, less the few whose centres are not inside (at the openings): 80 % of it.
+    let fewest: f64 = anatomy
+        .centerline()
+        .branches
+        .iter()
+        .map(|b| (b.length() / (0.25 * b.radii.iter().cloned().fold(0.0, f64::max))).floor())
+        .sum();
+    assert!(
+        mesh.clearance_balls() as f64 >= 0.8 * fewest && fewest > 10.0,
+        "{} balls, expected ≥ {fewest}",
+        mesh.clearance_balls()
+    );
+    let inlet = mesh.openings[mesh.largest_opening().unwrap()].clone();
+    let mut p = inlet.centre - inlet.normal * inlet.diameter;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let step = 0.02 * inlet.diameter;
+    let walk: Vec<Vec3> = (0..3000)
+        .map(|_| {
+            let d = Vec3::new(rng.random(), rng.random(), rng.random()) - Vec3::repeat(0.5);
+            let q = p + d * step;
+            if mesh.contains(&q, 0.0) {
+                p = q;
+            }
+            p
+        })
+        .collect();
+    prepared_equals_cold(&anatomy, 0.5e-3, walk.into_iter());
+}

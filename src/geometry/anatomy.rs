@@ -71,9 +71,10 @@ impl Anatomy {
     }
 
     /// Like [`query`](Self::query), but when the wall is provably farther than `reach` \[m\]
-    /// a mesh may answer from the cache, flagged [`WallSample::far`] (no contact possible;
-    /// distance within the mesh's far tolerance). Pass e.g. the robot radius plus the
-    /// electrostatic cutoff. The analytic cylinder is always exact.
+    /// a mesh may answer from the cache or a clearance ball, flagged [`WallSample::far`] (no
+    /// contact possible; distance and normal estimated for the electrostatic far field, see
+    /// `docs/meshes.md`). Pass e.g. twice the robot radius. The analytic cylinder is always
+    /// exact.
     #[inline]
     pub fn query_within(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
         match self {

@@ -17,9 +17,9 @@ pub struct WallSample {
     pub closest: Vec3,
     /// `true` when the wall is provably farther than the reach the caller asked for
     /// (mesh walls' [`query_within`](crate::geometry::mesh::VesselMesh::query_within)): then
-    /// there is no contact, and `distance` is a first-order estimate, exact to within the
-    /// mesh's `far_tolerance` (good enough for the electrostatic far field); `normal` and
-    /// `closest` are those of the last exact query. Always `false` for exact queries.
+    /// there is no contact, and `distance` and `normal` are estimates for the electrostatic
+    /// far field (from a clearance ball, or first order from the last exact query; error
+    /// bounds in `docs/meshes.md`). Always `false` for exact queries.
     pub far: bool,
 }
 

@@ -80,7 +80,10 @@ impl Cells {
         mut boxes_near: impl FnMut(&Aabb, &mut Vec<u32>),
     ) -> Self {
         let (lo, hi) = vertices.iter().fold(
-            (Vec3::repeat(Real::INFINITY), Vec3::repeat(Real::NEG_INFINITY)),
+            (
+                Vec3::repeat(Real::INFINITY),
+                Vec3::repeat(Real::NEG_INFINITY),
+            ),
             |(lo, hi), v| (lo.inf(v), hi.sup(v)),
         );
         let tol_mesh = 1e-12 * (hi - lo).norm().max(Real::MIN_POSITIVE);
@@ -88,7 +91,9 @@ impl Cells {
         for (i, t) in triangles.iter().enumerate() {
             for k in 0..3 {
                 let (a, b) = (t[k], t[(k + 1) % 3]);
-                let e = edges.entry((a.min(b), a.max(b))).or_insert([NO_CELL, NO_CELL]);
+                let e = edges
+                    .entry((a.min(b), a.max(b)))
+                    .or_insert([NO_CELL, NO_CELL]);
                 if e[0] == NO_CELL {
                     e[0] = i as u32;
                 } else if e[1] == NO_CELL {
@@ -140,7 +145,7 @@ impl Cells {
                         }
                     }
                     let len = plane.0.norm();
-                    if !(len > 0.0) {
+                    if len.is_nan() || len <= 0.0 {
                         return cell;
                     }
                     cell.m[k] = plane.0 / len;
@@ -193,7 +198,7 @@ impl Cells {
     pub fn height_in(&self, t: u32, p: &Vec3) -> Option<Real> {
         let c = self.cells.get(t as usize)?;
         let h = c.n.dot(p) - c.off;
-        if !(h >= 0.0 && h <= c.height) {
+        if h.is_nan() || h < 0.0 || h > c.height {
             return None;
         }
         for k in 0..c.count as usize {
@@ -276,20 +281,16 @@ impl Context<'_> {
     }
 
     /// Checks height `h` for `cell` of triangle `me` (see the module docs).
-    fn certify(
-        &self,
-        cell: &Cell,
-        h: Real,
-        tol: Real,
-        me: usize,
-        row: &[u32],
-    ) -> Verdict {
+    fn certify(&self, cell: &Cell, h: Real, tol: Real, me: usize, row: &[u32]) -> Verdict {
         let corners = cell_vertices(cell, h, tol);
         if corners.len() < 4 {
             return Verdict::Degenerate;
         }
         let (lo, hi) = corners.iter().fold(
-            (Vec3::repeat(Real::INFINITY), Vec3::repeat(Real::NEG_INFINITY)),
+            (
+                Vec3::repeat(Real::INFINITY),
+                Vec3::repeat(Real::NEG_INFINITY),
+            ),
             |(lo, hi), v| (lo.inf(v), hi.sup(v)),
         );
         for &u in row {

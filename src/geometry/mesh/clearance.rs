@@ -79,7 +79,7 @@ impl Clearance {
         let mut c = Clearance::default();
         for branch in &graph.branches {
             let length = branch.length();
-            if !(length > 0.0) {
+            if length.is_nan() || length <= 0.0 {
                 continue;
             }
             let mut s = 0.0;
@@ -175,7 +175,7 @@ impl Clearance {
         let v = p - ball.centre;
         let d2 = v.norm_squared();
         let lim = ball.radius - reach;
-        if !(lim > 0.0 && d2 <= lim * lim) {
+        if lim <= 0.0 || lim.is_nan() || d2 > lim * lim || d2.is_nan() {
             return None;
         }
         let along = v.dot(&ball.tangent);

@@ -8,10 +8,16 @@
 //!
 //! Speed (issue 3, Performance): a BVH query costs ~0.6 µs next to the wall but ~7.6 µs on
 //! the axis of a 64k-triangle cylinder, where nothing can be pruned. Queries therefore go
-//! through a [`WallCache`] and four levels, cheapest first:
-//! 1. **far**: the exact distance at the cached point minus the distance moved (1-Lipschitz
-//!    bound) is still ≥ the caller's `reach`, and the point moved less than
-//!    `far_tolerance × distance`: no triangle is touched; the sample is flagged `far`.
+//! through a [`WallCache`] and these levels, cheapest first (design and error bounds:
+//! `docs/meshes.md`):
+//! 0. **cell** (once [`prepare_contact`](VesselMesh::prepare_contact) ran): `p` lies in the
+//!    certified cell of the last nearest face or of a face a few cells away
+//!    ([`cells`](super::cells)): exact, a few dot products.
+//! 1. **far**, (a) by the clearance ball of `p`'s slab along the centerline
+//!    ([`clearance`](super::clearance), once [`set_centerline`](VesselMesh::set_centerline)
+//!    ran), or (b) by the exact distance at the cached point minus the distance moved
+//!    (1-Lipschitz bound) when that is still ≥ the caller's `reach` and the point moved less
+//!    than `far_tolerance × distance`: no triangle is touched; the sample is flagged `far`.
 //! 2. **nearest few**: the nearest of the k ≤ [`MAX_NEAR`] triangles that were nearest at the
 //!    cached point is at least as near as the cached lower bound on every other triangle
 //!    (minus the distance moved): k triangle tests, most rejected by their plane distance.
@@ -22,7 +28,7 @@
 //!    upper bound on the nearest, so one box query of the BVH collects them; otherwise the
 //!    BVH's best-first search runs first. Far from a finely meshed wall no list is kept.
 //!
-//! Levels 2–4 are exact.
+//! Levels 0 and 2–4 are exact (level 0 within `cells::TOLERANCE` of a triangle's size).
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -33,8 +39,8 @@ use serde::Serialize;
 
 use crate::error::MeshError;
 use crate::geometry::centerline::CenterlineGraph;
-use crate::geometry::mesh::clearance::{BallProof, Clearance, NO_BALL};
 use crate::geometry::mesh::cells::{Cells, NO_CELL};
+use crate::geometry::mesh::clearance::{BallProof, Clearance, NO_BALL};
 use crate::geometry::mesh::triangle::{Feature, closest_point};
 use crate::geometry::mesh::{LoadedMesh, Opening, Units, load_mesh};
 use crate::geometry::{WallCache, WallSample};
@@ -210,7 +216,8 @@ impl VesselMesh {
     /// queries; see [`cells`](super::cells)): pass the reach the simulation queries with
     /// (twice the robot radius). Costs about one BVH box query per triangle.
     pub fn prepare_contact(&mut self, reach: Real) {
-        if self.cells.as_ref().is_some_and(|c| c.target == reach) || !(reach > 0.0) {
+        if self.cells.as_ref().is_some_and(|c| c.target == reach) || reach.is_nan() || reach <= 0.0
+        {
             return;
         }
         let bvh = self.trimesh.bvh();
