@@ -32,6 +32,9 @@ use crate::math::{Real, Vec3, to_parry};
 /// (binary STL) leave "coplanar" neighbours folded by ~1e-7 of their size.
 pub const TOLERANCE: Real = 1e-6;
 
+/// Most triangles a cell is certified against (its height is lowered until so).
+pub const MAX_ROW: usize = 400;
+
 /// Most cells a query walks through from the last one.
 pub const HOPS: usize = 4;
 
@@ -152,13 +155,27 @@ impl Cells {
                     cell.c[k] = plane.1 / len;
                 }
                 cell.count = 3;
-                // Every cell point lies within `target` of t's box (its foot is in t), so this
-                // one box query holds every triangle any certification below needs.
-                let tlo = bottom[0].inf(&bottom[1]).inf(&bottom[2]) - Vec3::repeat(2.0 * target);
-                let thi = bottom[0].sup(&bottom[1]).sup(&bottom[2]) + Vec3::repeat(2.0 * target);
-                row.clear();
-                boxes_near(&Aabb::new(to_parry(&tlo), to_parry(&thi)), &mut row);
+                // Every point of a cell of height h lies within h of t's box (its foot is in
+                // t), so one box query grown by 2h holds every triangle any certification at
+                // height ≤ h needs. On a finely meshed wall a lower cell keeps that cheap: h
+                // is halved until the query holds at most MAX_ROW triangles.
                 let mut h = target;
+                let (tlo, thi) = (
+                    bottom[0].inf(&bottom[1]).inf(&bottom[2]),
+                    bottom[0].sup(&bottom[1]).sup(&bottom[2]),
+                );
+                for _ in 0..4 {
+                    row.clear();
+                    let grow = Vec3::repeat(2.0 * h);
+                    boxes_near(
+                        &Aabb::new(to_parry(&(tlo - grow)), to_parry(&(thi + grow))),
+                        &mut row,
+                    );
+                    if row.len() <= MAX_ROW {
+                        break;
+                    }
+                    h *= 0.5;
+                }
                 let mut tries = 0;
                 while tries < 5 {
                     match ctx.certify(&cell, h, tol, i, &row) {
