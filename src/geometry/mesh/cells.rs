@@ -226,7 +226,7 @@ impl Cells {
         Some(h)
     }
 
-    /// Finds the cell holding `p` from cell `t`: `t` itself, or walking (at most [`HOPS`]
+    /// Finds the cell holding `p` from cell `t`: `t` itself, or walking (at most `HOPS`
     /// times) to the triangle beyond the side plane `p` is farthest outside of. Returns the
     /// cell and the distance h.
     #[inline]

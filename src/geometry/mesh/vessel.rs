@@ -12,9 +12,9 @@
 //! `docs/meshes.md`):
 //! 0. **cell** (once [`prepare_contact`](VesselMesh::prepare_contact) ran): `p` lies in the
 //!    certified cell of the last nearest face or of a face a few cells away
-//!    ([`cells`](super::cells)): exact, a few dot products.
+//!    (`geometry::mesh::cells`): exact, a few dot products.
 //! 1. **far**, (a) by the clearance ball of `p`'s slab along the centerline
-//!    ([`clearance`](super::clearance), once [`set_centerline`](VesselMesh::set_centerline)
+//!    (`geometry::mesh::clearance`, once [`set_centerline`](VesselMesh::set_centerline)
 //!    ran), or (b) by the exact distance at the cached point minus the distance moved
 //!    (1-Lipschitz bound) when that is still ≥ the caller's `reach` and the point moved less
 //!    than `far_tolerance × distance`: no triangle is touched; the sample is flagged `far`.
@@ -200,7 +200,7 @@ impl VesselMesh {
     }
 
     /// Certifies clearance balls along `centerline` (the far level of the queries; see
-    /// [`clearance`](super::clearance)). Costs one exact query per ball (spacing a quarter of
+    /// `geometry::mesh::clearance`). Costs one exact query per ball (spacing a quarter of
     /// the local radius). Without it, far queries rely on the last exact distance alone.
     pub fn set_centerline(&mut self, centerline: &CenterlineGraph) {
         let mut cache = WallCache::default();
@@ -213,7 +213,7 @@ impl VesselMesh {
     }
 
     /// Precomputes the certified face cells up to height `reach` \[m\] (level 0 of the
-    /// queries; see [`cells`](super::cells)): pass the reach the simulation queries with
+    /// queries; see `geometry::mesh::cells`): pass the reach the simulation queries with
     /// (twice the robot radius). Costs about one BVH box query per triangle.
     pub fn prepare_contact(&mut self, reach: Real) {
         if self.cells.as_ref().is_some_and(|c| c.target == reach) || reach.is_nan() || reach <= 0.0
