@@ -3,12 +3,14 @@
 //! The mesh is the paper's vessel as a 64-gon tube, 3 mm × 0.5 m with rings every 1 mm:
 //! 64 000 triangles, the size issue 3 quotes (parry `project_point` ≈ 0.6 µs near the wall,
 //! 7.6 µs on the axis). A "step" here is 4 queries (the RK4 stages) along a path moving
-//! 4 µm per step (20 mm/s at dt = 2e-4 s).
+//! 4 µm per step (20 mm/s at dt = 2e-4 s). `mesh_prepared` is the mesh as the simulator
+//! compiles it (clearance balls and certified cells, `docs/meshes.md`).
 
 use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use endonav::geometry::centerline::{Branch, CenterlineGraph};
 use endonav::geometry::mesh::{RawMesh, Units, VesselMesh, load_raw_mesh};
 use endonav::geometry::{Cylinder, WallCache};
 use endonav::math::Vec3;
@@ -58,6 +60,15 @@ fn bench(c: &mut Criterion) {
         VesselMesh::from_loaded(load_raw_mesh(raw.clone(), Units::M, Path::new("tube")).unwrap())
             .unwrap();
     let exact = Cylinder::paper();
+    // As the simulator compiles it: clearance balls on the axis, cells for reach 0.5 mm.
+    let mut prepared = mesh.clone();
+    prepared.set_centerline(&CenterlineGraph {
+        branches: vec![Branch::new(
+            vec![exact.axis_point(0.0), exact.axis_point(exact.length)],
+            vec![exact.radius; 2],
+        )],
+    });
+    prepared.prepare_contact(0.5e-3);
     let steps = 1000;
     // Robot radius 250 µm + a 250 µm electrostatic cutoff.
     let reach = 0.5e-3;
@@ -95,6 +106,18 @@ fn bench(c: &mut Criterion) {
                 let mut s = 0.0;
                 for p in &pts {
                     s += mesh.query_within(black_box(p), reach, &mut cache).distance;
+                }
+                s
+            })
+        });
+        g.bench_function("mesh_prepared", |b| {
+            b.iter(|| {
+                let mut cache = WallCache::default();
+                let mut s = 0.0;
+                for p in &pts {
+                    s += prepared
+                        .query_within(black_box(p), reach, &mut cache)
+                        .distance;
                 }
                 s
             })
