@@ -54,7 +54,8 @@ impl Anatomy {
                 };
                 let loaded = load_mesh(file, spec.units)?;
                 let centerline = mesh_centerline(spec, file, &loaded)?;
-                let mesh = Box::new(VesselMesh::from_loaded(loaded)?);
+                let mut mesh = Box::new(VesselMesh::from_loaded(loaded)?);
+                mesh.set_centerline(&centerline);
                 Ok(Anatomy::Mesh { mesh, centerline })
             }
         }
@@ -70,14 +71,24 @@ impl Anatomy {
     }
 
     /// Like [`query`](Self::query), but when the wall is provably farther than `reach` \[m\]
-    /// a mesh may answer from the cache, flagged [`WallSample::far`] (no contact possible;
-    /// distance within the mesh's far tolerance). Pass e.g. the robot radius plus the
-    /// electrostatic cutoff. The analytic cylinder is always exact.
+    /// a mesh may answer from the cache or a clearance ball, flagged [`WallSample::far`] (no
+    /// contact possible; distance and normal estimated for the electrostatic far field, see
+    /// `docs/meshes.md`). Pass e.g. twice the robot radius. The analytic cylinder is always
+    /// exact.
     #[inline]
     pub fn query_within(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
         match self {
             Anatomy::Cylinder { tube, .. } => tube.query(p),
             Anatomy::Mesh { mesh, .. } => mesh.query_within(p, reach, cache),
+        }
+    }
+
+    /// Prepares the wall queries for a robot that queries with `reach` \[m\] (twice its
+    /// radius, as the integrator does): precomputes a mesh's certified face cells (exact
+    /// contact queries in four dot products). Nothing to do for the analytic cylinder.
+    pub fn prepare_queries(&mut self, reach: Real) {
+        if let Anatomy::Mesh { mesh, .. } = self {
+            mesh.prepare_contact(reach);
         }
     }
 

@@ -17,9 +17,9 @@ pub struct WallSample {
     pub closest: Vec3,
     /// `true` when the wall is provably farther than the reach the caller asked for
     /// (mesh walls' [`query_within`](crate::geometry::mesh::VesselMesh::query_within)): then
-    /// there is no contact, and `distance` is a first-order estimate, exact to within the
-    /// mesh's `far_tolerance` (good enough for the electrostatic far field); `normal` and
-    /// `closest` are those of the last exact query. Always `false` for exact queries.
+    /// there is no contact, and `distance` and `normal` are estimates for the electrostatic
+    /// far field (from a clearance ball, or first order from the last exact query; error
+    /// bounds in `docs/meshes.md`). Always `false` for exact queries.
     pub far: bool,
 }
 
@@ -78,6 +78,12 @@ pub struct WallCache {
     pub near: usize,
     /// Reused buffer (distances, triangles).
     pub scratch: Vec<(Real, u32)>,
+    /// The clearance ball of the last far proof (`u32::MAX` when none; see
+    /// `geometry::mesh::clearance`).
+    pub ball: u32,
+    /// The triangle whose certified cell held the last exact query (`u32::MAX` when none; see
+    /// `geometry::mesh::cells`).
+    pub cell: u32,
     /// How many queries each level answered: far, same triangle, candidates, full BVH
     /// (diagnostics for benchmarks).
     pub levels: [u64; 4],
@@ -99,6 +105,8 @@ impl Default for WallCache {
             candidates: Vec::new(),
             near: 0,
             scratch: Vec::new(),
+            ball: u32::MAX,
+            cell: u32::MAX,
             levels: [0; 4],
         }
     }

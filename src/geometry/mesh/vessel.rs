@@ -8,10 +8,16 @@
 //!
 //! Speed (issue 3, Performance): a BVH query costs ~0.6 µs next to the wall but ~7.6 µs on
 //! the axis of a 64k-triangle cylinder, where nothing can be pruned. Queries therefore go
-//! through a [`WallCache`] and four levels, cheapest first:
-//! 1. **far**: the exact distance at the cached point minus the distance moved (1-Lipschitz
-//!    bound) is still ≥ the caller's `reach`, and the point moved less than
-//!    `far_tolerance × distance`: no triangle is touched; the sample is flagged `far`.
+//! through a [`WallCache`] and these levels, cheapest first (design and error bounds:
+//! `docs/meshes.md`):
+//! 0. **cell** (once [`prepare_contact`](VesselMesh::prepare_contact) ran): `p` lies in the
+//!    certified cell of the last nearest face or of a face a few cells away
+//!    (`geometry::mesh::cells`): exact, a few dot products.
+//! 1. **far**, (a) by the clearance ball of `p`'s slab along the centerline
+//!    (`geometry::mesh::clearance`, once [`set_centerline`](VesselMesh::set_centerline)
+//!    ran), or (b) by the exact distance at the cached point minus the distance moved
+//!    (1-Lipschitz bound) when that is still ≥ the caller's `reach` and the point moved less
+//!    than `far_tolerance × distance`: no triangle is touched; the sample is flagged `far`.
 //! 2. **nearest few**: the nearest of the k ≤ [`MAX_NEAR`] triangles that were nearest at the
 //!    cached point is at least as near as the cached lower bound on every other triangle
 //!    (minus the distance moved): k triangle tests, most rejected by their plane distance.
@@ -22,7 +28,7 @@
 //!    upper bound on the nearest, so one box query of the BVH collects them; otherwise the
 //!    BVH's best-first search runs first. Far from a finely meshed wall no list is kept.
 //!
-//! Levels 2–4 are exact.
+//! Levels 0 and 2–4 are exact (level 0 within `cells::TOLERANCE` of a triangle's size).
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -32,6 +38,9 @@ use parry3d_f64::shape::TriMesh;
 use serde::Serialize;
 
 use crate::error::MeshError;
+use crate::geometry::centerline::CenterlineGraph;
+use crate::geometry::mesh::cells::{Cells, NO_CELL};
+use crate::geometry::mesh::clearance::{BallProof, Clearance, NO_BALL};
 use crate::geometry::mesh::triangle::{Feature, closest_point};
 use crate::geometry::mesh::{LoadedMesh, Opening, Units, load_mesh};
 use crate::geometry::{WallCache, WallSample};
@@ -86,6 +95,10 @@ pub struct VesselMesh {
     /// Warnings from loading and from the lumen estimate.
     pub warnings: Vec<String>,
     trimesh: TriMesh,
+    /// Certified empty balls along the centerline (the far field; empty without one).
+    clearance: Clearance,
+    /// Certified face cells (the contact level; `None` until prepared).
+    cells: Option<Cells>,
     vertices: Vec<Vec3>,
     triangles: Vec<[u32; 3]>,
     face_normals: Vec<Vec3>,
@@ -162,6 +175,8 @@ impl VesselMesh {
             bbox,
             warnings: Vec::new(),
             trimesh,
+            clearance: Clearance::default(),
+            cells: None,
             vertices,
             triangles,
             face_normals,
@@ -184,6 +199,48 @@ impl VesselMesh {
         Ok(vm)
     }
 
+    /// Certifies clearance balls along `centerline` (the far level of the queries; see
+    /// `geometry::mesh::clearance`). Costs one exact query per ball (spacing a quarter of
+    /// the local radius). Without it, far queries rely on the last exact distance alone.
+    pub fn set_centerline(&mut self, centerline: &CenterlineGraph) {
+        let mut cache = WallCache::default();
+        let clearance = Clearance::build(
+            centerline,
+            |c| self.query(c, &mut cache).distance,
+            |c| !self.exited(c),
+        );
+        self.clearance = clearance;
+    }
+
+    /// Precomputes the certified face cells up to height `reach` \[m\] (level 0 of the
+    /// queries; see `geometry::mesh::cells`): pass the reach the simulation queries with
+    /// (twice the robot radius). Costs about one BVH box query per triangle.
+    pub fn prepare_contact(&mut self, reach: Real) {
+        if self.cells.as_ref().is_some_and(|c| c.target == reach) || reach.is_nan() || reach <= 0.0
+        {
+            return;
+        }
+        let bvh = self.trimesh.bvh();
+        let cells = Cells::build(
+            &self.vertices,
+            &self.triangles,
+            &self.planes,
+            reach.min(Real::MAX),
+            |aabb, out| out.extend(bvh.intersect_aabb(aabb)),
+        );
+        self.cells = Some(cells);
+    }
+
+    /// The certified face cells, once [`prepare_contact`](Self::prepare_contact) built them.
+    pub fn cells(&self) -> Option<&Cells> {
+        self.cells.as_ref()
+    }
+
+    /// Number of clearance balls (0 until [`set_centerline`](Self::set_centerline)).
+    pub fn clearance_balls(&self) -> usize {
+        self.clearance.len()
+    }
+
     /// Number of wall triangles.
     pub fn triangle_count(&self) -> usize {
         self.triangles.len()
@@ -204,6 +261,7 @@ impl VesselMesh {
     /// the answer may come from the cache alone, flagged [`WallSample::far`] (see the module
     /// docs). Callers pass the largest distance at which they need the exact wall, e.g. the
     /// robot radius plus the electrostatic cutoff.
+    #[inline]
     pub fn query_within(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
         if !crate::math::is_finite(p) {
             return WallSample {
@@ -213,20 +271,73 @@ impl VesselMesh {
                 far: false,
             };
         }
-        let moved = (p - cache.point).norm();
-        // Level 1: far.
-        if cache.distance > 0.0
-            && cache.distance - moved >= reach
-            && moved <= self.far_tolerance * cache.distance
+        // Level 0: the certified cell of the last nearest face (or its neighbour).
+        if let Some(cells) = &self.cells
+            && cache.cell != NO_CELL
         {
-            cache.levels[0] += 1;
-            let estimate = cache.distance + cache.normal.dot(&(p - cache.point));
-            return WallSample {
-                distance: estimate,
-                normal: cache.normal,
-                closest: p - cache.normal * estimate,
-                far: true,
-            };
+            if let Some((t, h)) = cells.locate(cache.cell, p) {
+                cache.cell = t;
+                cache.levels[1] += 1;
+                let n = cells.normal(t);
+                return WallSample {
+                    distance: h,
+                    normal: n,
+                    closest: p - n * h,
+                    far: false,
+                };
+            }
+            cache.cell = NO_CELL;
+        }
+        // Level 1a: far by a clearance ball, walked along the centerline from the last one.
+        if cache.ball != NO_BALL {
+            match self.clearance.walk(cache.ball, p) {
+                Some(b) => {
+                    cache.ball = b;
+                    if let Some((estimate, normal)) = self.clearance.far(b, p, reach) {
+                        cache.levels[0] += 1;
+                        let normal = normal.unwrap_or(cache.normal);
+                        return WallSample {
+                            distance: estimate,
+                            normal,
+                            closest: p - normal * estimate,
+                            far: true,
+                        };
+                    }
+                }
+                None => cache.ball = NO_BALL,
+            }
+        }
+        let s = self.levels_1_to_4(p, reach, cache);
+        if let Some(cells) = &self.cells
+            && !s.far
+            && cells.height_in(cache.triangle, p).is_some()
+        {
+            cache.cell = cache.triangle;
+        }
+        s
+    }
+
+    /// Levels 1–4 (module docs).
+    #[inline(never)]
+    fn levels_1_to_4(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
+        let moved = (p - cache.point).norm();
+        // Near: the last exact distance puts the wall within reach; no far proof can hold.
+        let near = cache.distance + moved < reach;
+        if !near {
+            // Level 1b: far by the last exact distance.
+            if cache.distance > 0.0
+                && cache.distance - moved >= reach
+                && moved <= self.far_tolerance * cache.distance
+            {
+                cache.levels[0] += 1;
+                let estimate = cache.distance + cache.normal.dot(&(p - cache.point));
+                return WallSample {
+                    distance: estimate,
+                    normal: cache.normal,
+                    closest: p - cache.normal * estimate,
+                    far: true,
+                };
+            }
         }
         // Level 2: the nearest few, proven closest by the cached lower bound on the rest.
         let k = cache.near.min(cache.candidates.len());
@@ -247,6 +358,7 @@ impl VesselMesh {
             }
             if bd <= bound {
                 cache.levels[1] += 1;
+                cache.triangle = best as u32;
                 return self.signed(p, best, bq, bf);
             }
         }
@@ -315,6 +427,16 @@ impl VesselMesh {
 
     /// Level 4: BVH search, then the candidate list for the next queries.
     fn full_query(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
+        // A clearance ball from scratch (the walk was lost, or never started).
+        if cache.ball == NO_BALL
+            && let Some(b) = self.clearance.find(p)
+        {
+            cache.ball = b.ball;
+            if b.bound >= reach {
+                cache.levels[0] += 1;
+                return ball_sample(p, &b, cache);
+            }
+        }
         cache.levels[3] += 1;
         // Near the last closest triangle, its distance bounds the nearest from above: every
         // triangle within 1.5× that bound, found by one box query, contains the nearest, and
@@ -337,27 +459,15 @@ impl VesselMesh {
             return WallSample::far();
         };
         cache.anchor = *p;
-        // Far from the wall: the far level will serve the next queries; no list needed.
-        if d0 >= 2.0 * reach {
-            let (_, s) = self.sample(p, t as usize);
-            cache.triangle = t;
-            cache.point = *p;
-            cache.distance = s.distance;
-            cache.normal = s.normal;
-            cache.closest = s.closest;
-            cache.candidates.clear();
-            cache.near = 0;
-            cache.margin = -1.0;
-            cache.second = Real::NAN;
-            cache.second_outside = Real::NAN;
-            return WallSample { far: true, ..s };
-        }
         // Candidates: every triangle within d0 + 2m, m = d0/4, else d0/32 when that region
         // holds too many triangles (a point far from a finely meshed wall: there the list
-        // would cost more than the BVH, and none is kept).
-        for bound in [1.5 * d0, d0 * (1.0 + 1.0 / 16.0)] {
-            if let Some(s) = self.collect_candidates(p, bound, cache) {
-                return s;
+        // would cost more than the BVH, and none is kept). Far from the wall (d0 ≥ 2·reach)
+        // the far level serves the next queries: no list at all.
+        if d0 < 2.0 * reach {
+            for bound in [1.5 * d0, d0 * (1.0 + 1.0 / 16.0)] {
+                if let Some(s) = self.collect_candidates(p, bound, cache) {
+                    return s;
+                }
             }
         }
         let (_, s) = self.sample(p, t as usize);
@@ -371,7 +481,10 @@ impl VesselMesh {
         cache.margin = -1.0;
         cache.second = Real::NAN;
         cache.second_outside = Real::NAN;
-        s
+        WallSample {
+            far: d0 >= 2.0 * reach,
+            ..s
+        }
     }
 
     /// Collects every triangle within `bound` of `p` (which must be at least the distance to
@@ -534,6 +647,18 @@ impl VesselMesh {
             p95: pick(0.95),
             samples: d.len(),
         })
+    }
+}
+
+/// The far sample a clearance ball proves (distance estimate r − ρ, radial normal).
+#[inline]
+fn ball_sample(p: &Vec3, b: &BallProof, cache: &WallCache) -> WallSample {
+    let normal = b.normal.unwrap_or(cache.normal);
+    WallSample {
+        distance: b.estimate,
+        normal,
+        closest: p - normal * b.estimate,
+        far: true,
     }
 }
 
