@@ -1,7 +1,7 @@
 //! The combined outputs of a finished batch: one `dataset.csv` of every episode (and
 //! `dataset.npz`), written by `batch` and by `merge` through the same code, so they agree.
 
-use std::io::{BufRead, BufReader, Write};
+use std::io::Write;
 use std::path::Path;
 
 use crate::batch::{BatchError, EpisodeStatus, Manifest};
@@ -16,45 +16,45 @@ pub const COMBINED_NPZ: &str = "dataset.npz";
 /// done episode's rows in index order, each prefixed by the episode index. The rows are the
 /// episodes' bytes unchanged.
 pub fn write_combined_dataset(out: &Path, manifest: &Manifest) -> Result<(), BatchError> {
+    use rayon::prelude::*;
     let path = out.join(COMBINED_DATASET);
     let mut file = AtomicFile::create(&path).map_err(|e| BatchError::io(&path, e))?;
-    let mut header: Option<String> = None;
-    let mut line = String::new();
-    for e in manifest
+    let done: Vec<_> = manifest
         .episodes
         .iter()
         .filter(|e| e.status == EpisodeStatus::Done)
-    {
-        let src = out.join(e.dir()).join("dataset.csv");
-        let f = std::fs::File::open(&src).map_err(|err| BatchError::io(&src, err))?;
-        let mut r = BufReader::with_capacity(1 << 20, f);
-        line.clear();
-        r.read_line(&mut line)
-            .map_err(|err| BatchError::io(&src, err))?;
-        match &header {
-            None => {
-                write!(file, "episode,{line}").map_err(|err| BatchError::io(&path, err))?;
-                header = Some(line.clone());
+        .collect();
+    let mut header: Option<Vec<u8>> = None;
+    // Episodes are read and prefixed in parallel, a few per worker at a time (bounded memory),
+    // and written in index order.
+    for group in done.chunks(4 * rayon::current_num_threads().max(1)) {
+        let parts: Vec<Result<(Vec<u8>, Vec<u8>), BatchError>> = group
+            .par_iter()
+            .map(|e| {
+                let src = out.join(e.dir()).join("dataset.csv");
+                let bytes = std::fs::read(&src).map_err(|err| BatchError::io(&src, err))?;
+                prefixed_rows(&bytes, e.index, &src)
+            })
+            .collect();
+        for (part, e) in parts.into_iter().zip(group) {
+            let (head, rows) = part?;
+            match &header {
+                None => {
+                    file.write_all(b"episode,")
+                        .and_then(|_| file.write_all(&head))
+                        .map_err(|err| BatchError::io(&path, err))?;
+                    header = Some(head);
+                }
+                Some(h) if *h != head => {
+                    let src = out.join(e.dir()).join("dataset.csv");
+                    return Err(BatchError::invalid(
+                        src.display().to_string(),
+                        "its columns differ from the other episodes'",
+                    ));
+                }
+                Some(_) => {}
             }
-            Some(h) if *h != line => {
-                return Err(BatchError::invalid(
-                    src.display().to_string(),
-                    "its columns differ from the other episodes'",
-                ));
-            }
-            Some(_) => {}
-        }
-        let prefix = format!("{},", e.index);
-        loop {
-            line.clear();
-            let n = r
-                .read_line(&mut line)
-                .map_err(|err| BatchError::io(&src, err))?;
-            if n == 0 {
-                break;
-            }
-            file.write_all(prefix.as_bytes())
-                .and_then(|_| file.write_all(line.as_bytes()))
+            file.write_all(&rows)
                 .map_err(|err| BatchError::io(&path, err))?;
         }
     }
@@ -64,6 +64,29 @@ pub fn write_combined_dataset(out: &Path, manifest: &Manifest) -> Result<(), Bat
             .map_err(|err| BatchError::io(&path, err))?;
     }
     file.commit().map_err(|e| BatchError::io(&path, e))
+}
+
+/// An episode's header line (with its newline) and its rows, each prefixed by `index,`
+/// (bytes unchanged otherwise; a last row without a newline gets one).
+fn prefixed_rows(bytes: &[u8], index: usize, src: &Path) -> Result<(Vec<u8>, Vec<u8>), BatchError> {
+    let Some(end) = bytes.iter().position(|&b| b == b'\n') else {
+        return Err(BatchError::invalid(
+            src.display().to_string(),
+            "has no header line",
+        ));
+    };
+    let head = bytes[..=end].to_vec();
+    let prefix = format!("{index},");
+    let body = &bytes[end + 1..];
+    let mut rows = Vec::with_capacity(body.len() + body.len() / 100 * prefix.len() + 64);
+    for line in body.split_inclusive(|&b| b == b'\n') {
+        rows.extend_from_slice(prefix.as_bytes());
+        rows.extend_from_slice(line);
+        if line.last() != Some(&b'\n') {
+            rows.push(b'\n');
+        }
+    }
+    Ok((head, rows))
 }
 
 /// Everything written once a whole batch is finished: the combined dataset, and

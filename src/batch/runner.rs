@@ -217,7 +217,8 @@ pub fn run_batch(
         });
     }
     if opts.shard.is_all() {
-        crate::batch::combined::finalize(out, &manifest)?;
+        // On the batch's own workers (`--jobs`), like the episodes.
+        pool.install(|| crate::batch::combined::finalize(out, &manifest))?;
     }
     if manifest.counts.failed > 0 {
         let first = manifest
