@@ -80,8 +80,9 @@ impl Cells {
         triangles: &[[u32; 3]],
         planes: &[(Vec3, Real)],
         target: Real,
-        mut boxes_near: impl FnMut(&Aabb, &mut Vec<u32>),
+        boxes_near: impl Fn(&Aabb, &mut Vec<u32>) + Sync,
     ) -> Self {
+        use rayon::prelude::*;
         let (lo, hi) = vertices.iter().fold(
             (
                 Vec3::repeat(Real::INFINITY),
@@ -112,9 +113,11 @@ impl Cells {
             triangles,
             planes,
         };
-        let mut row = Vec::new();
+        // Each triangle's cell depends on the mesh only: built in parallel (rayon's pool), the
+        // same cells in the same order whatever the thread count.
         let cells = (0..triangles.len())
-            .map(|i| {
+            .into_par_iter()
+            .map_init(Vec::new, |row: &mut Vec<u32>, i| {
                 let t = triangles[i];
                 let (n, off) = planes[i];
                 let mut cell = Cell {
@@ -169,7 +172,7 @@ impl Cells {
                     let grow = Vec3::repeat(2.0 * h);
                     boxes_near(
                         &Aabb::new(to_parry(&(tlo - grow)), to_parry(&(thi + grow))),
-                        &mut row,
+                        row,
                     );
                     if row.len() <= MAX_ROW {
                         break;
@@ -178,7 +181,7 @@ impl Cells {
                 }
                 let mut tries = 0;
                 while tries < 5 {
-                    match ctx.certify(&cell, h, tol, i, &row) {
+                    match ctx.certify(&cell, h, tol, i, row) {
                         Verdict::Certified => {
                             cell.height = h;
                             break;
