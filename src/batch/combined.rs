@@ -28,7 +28,7 @@ pub fn write_combined_dataset(out: &Path, manifest: &Manifest) -> Result<(), Bat
     // Episodes are read and prefixed in parallel, a few per worker at a time (bounded memory),
     // and written in index order.
     for group in done.chunks(4 * rayon::current_num_threads().max(1)) {
-        let parts: Vec<Result<(Vec<u8>, Vec<u8>), BatchError>> = group
+        let parts: Vec<Result<HeadAndRows, BatchError>> = group
             .par_iter()
             .map(|e| {
                 let src = out.join(e.dir()).join("dataset.csv");
@@ -66,9 +66,12 @@ pub fn write_combined_dataset(out: &Path, manifest: &Manifest) -> Result<(), Bat
     file.commit().map_err(|e| BatchError::io(&path, e))
 }
 
+/// An episode's header line and its prefixed rows.
+type HeadAndRows = (Vec<u8>, Vec<u8>);
+
 /// An episode's header line (with its newline) and its rows, each prefixed by `index,`
 /// (bytes unchanged otherwise; a last row without a newline gets one).
-fn prefixed_rows(bytes: &[u8], index: usize, src: &Path) -> Result<(Vec<u8>, Vec<u8>), BatchError> {
+fn prefixed_rows(bytes: &[u8], index: usize, src: &Path) -> Result<HeadAndRows, BatchError> {
     let Some(end) = bytes.iter().position(|&b| b == b'\n') else {
         return Err(BatchError::invalid(
             src.display().to_string(),
