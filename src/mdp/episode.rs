@@ -24,9 +24,22 @@ pub fn run_episode(
     seed: u64,
     sink: &mut dyn RecordSink,
 ) -> Result<EpisodeResult, RunError> {
+    run_episode_observed(sim, controller, seed, sink, |_| Ok(()))
+}
+
+/// [`run_episode`], also calling `observe` with the simulation after the reset and after every
+/// step (e.g. to record the obstacles; a no-op costs nothing).
+pub fn run_episode_observed(
+    sim: &mut Simulation,
+    controller: &mut dyn Controller,
+    seed: u64,
+    sink: &mut dyn RecordSink,
+    mut observe: impl FnMut(&Simulation) -> std::io::Result<()>,
+) -> Result<EpisodeResult, RunError> {
     let start = Instant::now();
     let mut obs = sim.reset(seed);
     controller.reset(seed);
+    observe(sim)?;
     let direct = controller.applies_gradient_directly();
     loop {
         let action = controller.act(&obs);
@@ -36,7 +49,9 @@ pub fn run_episode(
             sim.step_ref(action)?
         };
         sink.record(out)?;
-        if out.terminated || out.truncated {
+        let done = out.terminated || out.truncated;
+        observe(sim)?;
+        if done {
             break;
         }
         obs = sim.observation();

@@ -12,7 +12,7 @@ pub use atomic::{AtomicFile, sync_filesystem};
 pub use dataset::{
     DatasetWriter, EXTENDED_COLUMNS, OBSTACLE_EXTENDED_COLUMNS, PAPER_COLUMNS, RecordSink,
 };
-pub use episode::{EpisodeResult, run_episode};
+pub use episode::{EpisodeResult, run_episode, run_episode_observed};
 pub use reward::reward;
 pub use run_folder::{RunOptions, write_run};
 pub use summary::Summary;

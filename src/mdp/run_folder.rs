@@ -3,11 +3,10 @@
 
 use std::path::Path;
 use std::sync::Arc;
-use std::time::Instant;
 
 use crate::control::Controller;
 use crate::error::RunError;
-use crate::mdp::{AtomicFile, DatasetWriter, EpisodeResult, RecordSink, Summary, run_episode};
+use crate::mdp::{AtomicFile, DatasetWriter, Summary, run_episode, run_episode_observed};
 use crate::model::Model;
 use crate::obstacles::ObstacleCsvWriter;
 use crate::sim::Simulation;
@@ -47,14 +46,14 @@ pub fn write_run(
     } else {
         let file = AtomicFile::create(&out.join("obstacles.csv"))?;
         let mut bodies = ObstacleCsvWriter::new(file)?;
-        let result = run_episode_with_obstacles(
-            &mut sim,
-            controller,
-            opts.seed,
-            &mut writer,
-            &mut bodies,
-            csv_every,
-        )?;
+        // Every body at t = 0 and after every `csv_every`-th step.
+        let result = run_episode_observed(&mut sim, controller, opts.seed, &mut writer, |s| {
+            let d = s.data();
+            if d.step.is_multiple_of(csv_every) {
+                bodies.record(d.t, &s.obstacles())?;
+            }
+            Ok(())
+        })?;
         bodies.into_inner()?.commit()?;
         result
     };
@@ -67,41 +66,4 @@ pub fn write_run(
     let json = serde_json::to_string_pretty(&summary).map_err(std::io::Error::other)? + "\n";
     AtomicFile::write_all(&out.join("summary.json"), json.as_bytes())?;
     Ok(summary)
-}
-
-/// [`run_episode`], also recording every body into `bodies` at t = 0 and after every
-/// `every`-th step (the same steps, actions and dataset rows as `run_episode`).
-fn run_episode_with_obstacles<W: std::io::Write>(
-    sim: &mut Simulation,
-    controller: &mut dyn Controller,
-    seed: u64,
-    sink: &mut dyn RecordSink,
-    bodies: &mut ObstacleCsvWriter<W>,
-    every: u64,
-) -> Result<EpisodeResult, RunError> {
-    let start = Instant::now();
-    let mut obs = sim.reset(seed);
-    controller.reset(seed);
-    bodies.record(sim.data().t, &sim.obstacles())?;
-    let direct = controller.applies_gradient_directly();
-    loop {
-        let action = controller.act(&obs);
-        let out = if direct {
-            sim.step_applied(action)?
-        } else {
-            sim.step(action)?
-        };
-        sink.record(&out)?;
-        if sim.data().step.is_multiple_of(every) {
-            bodies.record(sim.data().t, &sim.obstacles())?;
-        }
-        if out.terminated || out.truncated {
-            break;
-        }
-        obs = sim.observation();
-    }
-    Ok(EpisodeResult {
-        steps: sim.data().step,
-        wall_time_s: start.elapsed().as_secs_f64(),
-    })
 }
