@@ -589,15 +589,9 @@ fn cache_answers_most_queries_without_the_bvh() {
 #[test]
 fn mesh_anatomy_from_spec_detects_inside_outside_and_exits() {
     use endonav::geometry::{Anatomy, AnatomySpec};
-    let Some(path) = shared("vmtk-test-data/aorta-surface-open-ends.stl") else {
+    let Some(anatomy) = aorta_anatomy() else {
         return;
     };
-    let spec: AnatomySpec = toml::from_str(&format!(
-        "kind = \"mesh\"\nfile = {:?}\nunits = \"mm\"\n",
-        path.display().to_string()
-    ))
-    .unwrap();
-    let anatomy = Anatomy::compile(&spec).unwrap();
     let Anatomy::Mesh { mesh, centerline } = &anatomy else {
         panic!("not a mesh anatomy");
     };
@@ -775,16 +769,10 @@ fn prepared_queries_are_exact_in_cells_and_certified_far() {
 fn prepared_queries_are_exact_on_a_real_mesh() {
     // The aorta (mm) with its extracted centerline, prepared for r = 250 µm: a random walk
     // from inside the inlet, as in `cached_queries_equal_cold_ones_on_real_meshes`.
-    use endonav::geometry::{Anatomy, AnatomySpec};
-    let Some(path) = shared("vmtk-test-data/aorta-surface-open-ends.stl") else {
+    use endonav::geometry::Anatomy;
+    let Some(mut anatomy) = aorta_anatomy() else {
         return;
     };
-    let spec: AnatomySpec = toml::from_str(&format!(
-        "kind = \"mesh\"\nfile = {:?}\nunits = \"mm\"\n",
-        path.display().to_string()
-    ))
-    .unwrap();
-    let mut anatomy = Anatomy::compile(&spec).unwrap();
     anatomy.prepare_queries(0.5e-3);
     let Anatomy::Mesh { mesh, .. } = &anatomy else {
         panic!("not a mesh anatomy");
@@ -817,4 +805,17 @@ fn prepared_queries_are_exact_on_a_real_mesh() {
         })
         .collect();
     prepared_equals_cold(&anatomy, 0.5e-3, walk.into_iter());
+}
+
+/// The real aorta (`vmtk-test-data/aorta-surface-open-ends.stl`, mm) as a mesh anatomy from a
+/// spec, or `None` (said loudly) when ../shared/meshes is absent.
+fn aorta_anatomy() -> Option<endonav::geometry::Anatomy> {
+    use endonav::geometry::{Anatomy, AnatomySpec};
+    let path = shared("vmtk-test-data/aorta-surface-open-ends.stl")?;
+    let spec: AnatomySpec = toml::from_str(&format!(
+        "kind = \"mesh\"\nfile = {:?}\nunits = \"mm\"\n",
+        path.display().to_string()
+    ))
+    .unwrap();
+    Some(Anatomy::compile(&spec).unwrap())
 }
