@@ -247,7 +247,6 @@ pub fn advance(
     let n = substeps(model, data);
     let h = model.dt / n as Real;
     let t0 = data.t;
-    let t_step = t0;
     // k1 of the first sub-step: the stored evaluation with the new action's magnetic force.
     let mut k1 = data.forces.total - data.forces.magnetic + gradient * model.capacity;
     let inv_m = 1.0 / model.mass;
@@ -284,7 +283,7 @@ pub fn advance(
             inv_m,
             reach,
             obstacles,
-            t_start: t_step,
+            t_start: t0,
             t: t + half,
             contact: data.contact,
         };
@@ -326,12 +325,7 @@ pub fn advance(
         if !data.near_obstacles.is_empty()
             && let Some(o) = &model.obstacles
         {
-            let f = obstacle_force(
-                &o.law,
-                &data.near_obstacles,
-                &data.position,
-                t_next - t_step,
-            );
+            let f = obstacle_force(&o.law, &data.near_obstacles, &data.position, t_next - t0);
             data.forces.obstacle = f;
             data.forces.total += f;
         }
