@@ -176,8 +176,99 @@ impl FluidMemo {
     }
 }
 
+/// Relative margin by which [`single_substep_suffices`] stays inside the full rule's
+/// one-sub-step region, so that rounding in its cube-root-free comparisons never changes the
+/// answer.
+const FAST_MARGIN: Real = 1e-9;
+
+/// The constants of [`substeps`]' cube-root-free test for one sub-step, from the model.
+#[derive(Clone, Copy, Debug)]
+pub struct SubstepRule {
+    /// 1/K \[m^{3/2}/N\].
+    inv_k: Real,
+    /// 1.25 m / K, so that X = this × v_n² \[m^{5/2}\] (up to rounding).
+    impact: Real,
+    /// Largest stiffness for ω dt ≤ stability, m (stability/dt)², less the margin \[N/m\].
+    s_max: Real,
+    /// q³ with q = s_max / (p K / (1 − set ratio)): the static F/K above which the unloading
+    /// top is too stiff, less the margin \[m^{3/2}\].
+    q3: Real,
+    /// Whether the floor of the peak estimate (1e-9 m) passes the stability test.
+    floor_ok: bool,
+    /// 1 / (resolution × (1 − margin)) and 1 / (contact resolution × (1 − margin)) \[-\].
+    inv_resolution: Real,
+    inv_contact_resolution: Real,
+}
+
+impl SubstepRule {
+    /// The rule's constants for `model`'s contact law, mass and integrator settings.
+    pub fn new(model: &Model) -> Self {
+        let law = &model.contact;
+        let k = law.stiffness;
+        let spec = &model.spec.integrator;
+        let tight = 1.0 - FAST_MARGIN;
+        let s = spec.stability / model.dt;
+        let s_max = model.mass * s * s * tight;
+        let c = law.exponent * k / (1.0 - law.set_ratio).max(0.05);
+        let q = s_max / c;
+        Self {
+            inv_k: 1.0 / k,
+            impact: 1.25 * model.mass / k,
+            s_max,
+            q3: q * q * q * tight,
+            floor_ok: 1e-9 <= q * q * tight,
+            inv_resolution: 1.0 / (spec.resolution * tight),
+            inv_contact_resolution: 1.0 / (spec.contact_resolution * tight),
+        }
+    }
+}
+
+/// Whether [`substeps`] gives 1 for the expected peak from the static push (no impact
+/// estimate), decided without the cube root: the rule's three conditions, raised to powers,
+/// each with a relative margin so that rounding never turns a "no" of the full rule into a
+/// "yes" here. `vn2`: squared normal speed \[m²/s²\]; `push`: normal push \[N\];
+/// `travel`: normal travel in one step \[m\], `coarse`: whether the contact resolution
+/// applies. `false` means "compute it in full".
+#[inline(always)]
+fn single_substep_suffices(
+    model: &Model,
+    rule: &SubstepRule,
+    data: &Data,
+    d_now: Real,
+    vn2: Real,
+    push: Real,
+    travel: Real,
+    coarse: bool,
+) -> bool {
+    let tight = 1.0 - FAST_MARGIN;
+    // Margins of 1e-9 dwarf the few-ulp differences between x, y here and in `substeps`.
+    let y = push * rule.inv_k;
+    let x = rule.impact * vn2;
+    // The impact estimate X^{2/5} exceeds d_static = y^{2/3} exactly when X³ > y⁵.
+    let y2 = y * y;
+    if x * x * x >= y2 * y2 * y * tight {
+        return false;
+    }
+    // ω dt ≤ stability  ⇔  stiffness ≤ m (stability / dt)².
+    if model.contact.stiffness_at(d_now, &data.contact) > rule.s_max {
+        return false;
+    }
+    // Unloading top c·sqrt(max(y^{2/3}, 1e-9)) ≤ s_max  ⇔  y ≤ q³ and 1e-9 ≤ q².
+    if y > rule.q3 || !rule.floor_ok {
+        return false;
+    }
+    // Normal travel ≤ resolution × max(d_now, y^{2/3}, 1e-9).
+    let t = travel
+        * if coarse {
+            rule.inv_contact_resolution
+        } else {
+            rule.inv_resolution
+        };
+    t <= d_now || t <= 1e-9 || t * t * t <= y2
+}
+
 /// How many sub-steps the coming step needs (1 in free flight).
-pub fn substeps(model: &Model, data: &Data) -> u32 {
+pub fn substeps(model: &Model, rule: &SubstepRule, data: &Data) -> u32 {
     let f = &data.forces;
     let law = &model.contact;
     if law.stiffness <= 0.0 {
@@ -200,10 +291,36 @@ pub fn substeps(model: &Model, data: &Data) -> u32 {
     let d_now = (-f.gap).max(0.0);
     // d_static = (F/K)^{2/3}; d_impact = X^{2/5}, X = 1.25 m v²/K, is the larger exactly when
     // X > (F/K)^{5/3} = (F/K)·d_static, so the power is taken only then (rarely: impacts).
+    let spec = &model.spec.integrator;
+    // Normal motion that changes an indentation: any while in contact, only the approach
+    // before it (a robot leaving the wall needs no resolution).
+    // The coarser in-contact bound holds while this step cannot reach the force's zero
+    // (the release at d_0 = set ratio × d_m), the other non-smooth end of the law.
+    let d_release = law.set_ratio * d_now.max(data.contact.max_indentation);
+    let normal_speed = if d_now <= 0.0 { approach } else { vn.abs() };
+    let coarse = d_now > 0.0 && d_now - d_release > 2.0 * vn.abs() * dt;
+    let vn2 = approach * approach;
+    if single_substep_suffices(
+        model,
+        rule,
+        data,
+        d_now,
+        vn2,
+        push,
+        normal_speed * dt,
+        coarse,
+    ) {
+        return 1;
+    }
+    let resolution = if coarse {
+        spec.contact_resolution
+    } else {
+        spec.resolution
+    };
     let y = push / k;
+    let x = 1.25 * m * approach * approach / k;
     let cy = y.cbrt();
     let d_static = cy * cy;
-    let x = 1.25 * m * approach * approach / k;
     let d_peak_estimate = if x > y * d_static {
         x.powf(0.4)
     } else {
@@ -216,35 +333,37 @@ pub fn substeps(model: &Model, data: &Data) -> u32 {
     let stiffness = law.stiffness_at(d_now, &data.contact).max(unload_top);
     let d_peak = d_now.max(d_coming);
     let omega = (stiffness / m).sqrt();
-    let spec = &model.spec.integrator;
     let n_stab = (omega * dt / spec.stability).ceil();
-    // Normal motion that changes an indentation: any while in contact, only the approach
-    // before it (a robot leaving the wall needs no resolution).
-    // The coarser in-contact bound holds while this step cannot reach the force's zero
-    // (the release at d_0 = set ratio × d_m), the other non-smooth end of the law.
-    let d_release = law.set_ratio * d_now.max(data.contact.max_indentation);
-    let (normal_speed, resolution) = if d_now <= 0.0 {
-        (approach, spec.resolution)
-    } else if d_now - d_release > 2.0 * vn.abs() * dt {
-        (vn.abs(), spec.contact_resolution)
-    } else {
-        (vn.abs(), spec.resolution)
-    };
     let n_res = (normal_speed * dt / (resolution * d_peak)).ceil();
     n_stab.max(n_res).clamp(1.0, spec.max_substeps as Real) as u32
 }
 
+/// What the integrator derives from a model once; a simulation keeps it beside its model.
+#[derive(Clone, Debug)]
+pub struct Prepared {
+    /// The model's flow when it is the paper's uniform sinusoid (its stage velocities by
+    /// rotation, see [`SinusoidRotor`]).
+    pub rotor: Option<SinusoidRotor>,
+    /// The sub-step rule's constants.
+    pub rule: SubstepRule,
+}
+
+impl Prepared {
+    /// Derives the integrator's constants from `model` (rebuild after changing the model).
+    pub fn new(model: &Model) -> Self {
+        Self {
+            rotor: SinusoidRotor::new(&model.flow, model.dt),
+            rule: SubstepRule::new(model),
+        }
+    }
+}
+
 /// Advances `data` by one logged step with the applied `gradient` held, leaving
 /// `data.forces` evaluated at the new state. Returns the number of sub-steps.
-/// `rotor`: the model's flow when it is the paper's uniform sinusoid (its stage velocities
-/// by rotation, see [`SinusoidRotor`]).
-pub fn advance(
-    model: &Model,
-    data: &mut Data,
-    gradient: &Vec3,
-    rotor: Option<&SinusoidRotor>,
-) -> u32 {
-    let n = substeps(model, data);
+/// `prepared`: [`Prepared::new`] of this model.
+pub fn advance(model: &Model, data: &mut Data, gradient: &Vec3, prepared: &Prepared) -> u32 {
+    let rotor = prepared.rotor.as_ref();
+    let n = substeps(model, &prepared.rule, data);
     let h = model.dt / n as Real;
     let t0 = data.t;
     // k1 of the first sub-step: the stored evaluation with the new action's magnetic force.

@@ -5,10 +5,9 @@ use std::sync::Arc;
 use crate::control::Observation;
 use crate::data::Data;
 use crate::error::{SpecError, StepError};
-use crate::flow::SinusoidRotor;
 use crate::forces::{ContactState, ForceBreakdown};
 use crate::geometry::WallCache;
-use crate::integrate;
+use crate::integrate::{self, Prepared};
 use crate::math::{Real, Vec3, is_finite};
 use crate::model::Model;
 use crate::obstacles::{ObstacleState, ObstacleWorld, obstacle_force};
@@ -61,9 +60,10 @@ pub struct Simulation {
     obstacles: Option<ObstacleWorld>,
     /// The outcome of the last step (written in place: no copy per step).
     last: StepOutcome,
-    /// The paper's flow advanced by rotation (built from the model's flow when this
-    /// simulation is made; `None` for every other flow).
-    rotor: Option<SinusoidRotor>,
+    /// The integrator's constants derived from the model (its flow rotor, the sub-step
+    /// rule), built once here so that a caller replacing parts of the model before building
+    /// the simulation gets the right ones.
+    prepared: Prepared,
 }
 
 impl Simulation {
@@ -78,7 +78,7 @@ impl Simulation {
             data: Data::default(),
             obstacles: None,
             last: StepOutcome::default(),
-            rotor: SinusoidRotor::new(&model.flow, model.dt),
+            prepared: Prepared::new(&model),
             model,
         };
         sim.reset(0);
@@ -254,7 +254,7 @@ impl Simulation {
             d.forces.total += f - d.forces.obstacle;
             d.forces.obstacle = f;
         }
-        let substeps = integrate::advance(m, d, &gradient, self.rotor.as_ref());
+        let substeps = integrate::advance(m, d, &gradient, &self.prepared);
         d.command = command;
         d.gradient = gradient;
         d.step += 1;
@@ -312,23 +312,23 @@ impl Simulation {
         if reached {
             d.time_to_target = Some(d.t);
         }
-        self.last = StepOutcome {
-            step: d.step - 1,
-            t: d.t,
-            position: d.position,
-            velocity: d.velocity,
-            gradient,
-            command,
-            reward,
-            d_target_prev: d_prev,
-            d_target: d_now,
-            terminated: d.terminated,
-            truncated: d.truncated,
-            exited: d.exited,
-            forces: d.forces,
-            substeps,
-            nearest_obstacle: d.nearest_obstacle,
-        };
+        // Field by field: written in place, no temporary record copied over.
+        let o = &mut self.last;
+        o.step = d.step - 1;
+        o.t = d.t;
+        o.position = d.position;
+        o.velocity = d.velocity;
+        o.gradient = gradient;
+        o.command = command;
+        o.reward = reward;
+        o.d_target_prev = d_prev;
+        o.d_target = d_now;
+        o.terminated = d.terminated;
+        o.truncated = d.truncated;
+        o.exited = d.exited;
+        o.forces = d.forces;
+        o.substeps = substeps;
+        o.nearest_obstacle = d.nearest_obstacle;
         Ok(())
     }
 

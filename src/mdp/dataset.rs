@@ -22,9 +22,12 @@ pub const OBSTACLE_EXTENDED_COLUMNS: &str = "f_obstacle_n,nearest_obstacle_m";
 /// Rows are collected in a buffer of about this many bytes before they are written.
 const CHUNK: usize = 1 << 20;
 
-/// Receives one record per step (observers: dataset writers, plots, the GUI).
+/// Room kept for one more row past [`CHUNK`]: 24 columns of at most 24 bytes and a comma.
+const ROW_MAX: usize = 24 * 25;
+
+/// Receives one record per committed step.
 pub trait RecordSink {
-    /// Called after every committed step.
+    /// Called once per committed step.
     fn record(&mut self, out: &StepOutcome) -> io::Result<()>;
 }
 
@@ -42,7 +45,10 @@ pub struct DatasetWriter<W: Write> {
     out: W,
     extended: bool,
     obstacles: bool,
-    line: Vec<u8>,
+    /// Rows not yet written: `buf[..pos]` (the buffer always has [`ROW_MAX`] bytes of room
+    /// past [`CHUNK`], so a row never checks for space).
+    buf: Box<[u8]>,
+    pos: usize,
     fmt: zmij::Buffer,
     /// The gradient columns of the last row (bits) and their text: actions are held for many
     /// steps, so they are formatted only when they change.
@@ -50,14 +56,46 @@ pub struct DatasetWriter<W: Write> {
     gradient_text: Vec<u8>,
 }
 
+/// Copies `src` (at most 32 bytes, as a formatted float is) to the start of `dst` with two
+/// overlapping fixed-size moves instead of a call to `memcpy`.
+#[inline(always)]
+fn put_short(dst: &mut [u8], src: &[u8]) {
+    let n = src.len();
+    if n >= 16 {
+        dst[..16].copy_from_slice(&src[..16]);
+        dst[n - 16..n].copy_from_slice(&src[n - 16..]);
+    } else if n >= 8 {
+        dst[..8].copy_from_slice(&src[..8]);
+        dst[n - 8..n].copy_from_slice(&src[n - 8..]);
+    } else if n >= 4 {
+        dst[..4].copy_from_slice(&src[..4]);
+        dst[n - 4..n].copy_from_slice(&src[n - 4..]);
+    } else {
+        dst[..n].copy_from_slice(src);
+    }
+}
+
+/// Writes `v` in decimal at the end of `out`; returns the number of digits.
+fn decimal(mut v: u32, out: &mut [u8; 10]) -> usize {
+    let mut n = 0;
+    loop {
+        out[9 - n] = b'0' + (v % 10) as u8;
+        n += 1;
+        v /= 10;
+        if v == 0 {
+            return n;
+        }
+    }
+}
+
 impl<W: Write> DatasetWriter<W> {
-    /// Writes the header; `extended` adds [`EXTENDED_COLUMNS`].
+    /// Writes the header (the paper's 12 columns, then the extended ones if asked for).
     pub fn new(out: W, extended: bool) -> io::Result<Self> {
         Self::with_obstacles(out, extended, false)
     }
 
-    /// Like [`DatasetWriter::new`]; with `extended` and `obstacles` the
-    /// [`OBSTACLE_EXTENDED_COLUMNS`] follow the extended ones.
+    /// Like [`DatasetWriter::new`]; with `obstacles` (and `extended`) the two obstacle
+    /// columns follow the extended ones.
     pub fn with_obstacles(mut out: W, extended: bool, obstacles: bool) -> io::Result<Self> {
         let obstacles = extended && obstacles;
         out.write_all(PAPER_COLUMNS.as_bytes())?;
@@ -74,29 +112,41 @@ impl<W: Write> DatasetWriter<W> {
             out,
             extended,
             obstacles,
-            line: Vec::with_capacity(CHUNK + 4096),
+            buf: vec![0; CHUNK + ROW_MAX].into_boxed_slice(),
+            pos: 0,
             fmt: zmij::Buffer::new(),
             gradient_bits: [u64::MAX; 3],
             gradient_text: Vec::with_capacity(96),
         })
     }
 
-    #[inline]
-    fn num(&mut self, v: f64) {
-        if v.is_finite() {
-            self.line
-                .extend_from_slice(self.fmt.format_finite(v).as_bytes());
-        } else {
-            self.line.extend_from_slice(b"NaN");
-        }
-        self.line.push(b',');
+    /// Appends `bytes` (at most 32) and a comma.
+    #[inline(always)]
+    fn push_field(&mut self, bytes: &[u8]) {
+        let dst = &mut self.buf[self.pos..];
+        put_short(dst, bytes);
+        dst[bytes.len()] = b',';
+        self.pos += bytes.len() + 1;
     }
 
-    /// Flushes the buffered rows and gives the writer back (e.g. to commit an
-    /// [`crate::mdp::AtomicFile`]).
+    #[inline(always)]
+    fn num(&mut self, v: f64) {
+        if v.is_finite() {
+            let text = self.fmt.format_finite(v).as_bytes();
+            let dst = &mut self.buf[self.pos..];
+            put_short(dst, text);
+            dst[text.len()] = b',';
+            self.pos += text.len() + 1;
+        } else {
+            self.push_field(b"NaN");
+        }
+    }
+
+    /// Writes out the rows still buffered and returns the writer (flush it, or commit the
+    /// file, afterwards).
     pub fn into_inner(mut self) -> io::Result<W> {
-        self.out.write_all(&self.line)?;
-        self.line.clear();
+        self.out.write_all(&self.buf[..self.pos])?;
+        self.pos = 0;
         Ok(self.out)
     }
 }
@@ -120,15 +170,18 @@ impl<W: Write> RecordSink for DatasetWriter<W> {
         }
         let bits = [g.x.to_bits(), g.y.to_bits(), g.z.to_bits()];
         if bits != self.gradient_bits {
-            let start = self.line.len();
+            let start = self.pos;
             for x in [g.x, g.y, g.z] {
                 self.num(x);
             }
             self.gradient_text.clear();
-            self.gradient_text.extend_from_slice(&self.line[start..]);
+            self.gradient_text
+                .extend_from_slice(&self.buf[start..self.pos]);
             self.gradient_bits = bits;
         } else {
-            self.line.extend_from_slice(&self.gradient_text);
+            let n = self.gradient_text.len();
+            self.buf[self.pos..self.pos + n].copy_from_slice(&self.gradient_text);
+            self.pos += n;
         }
         self.num(o.reward);
         if self.extended {
@@ -144,26 +197,47 @@ impl<W: Write> RecordSink for DatasetWriter<W> {
             ] {
                 self.num(x);
             }
-            let s = o.substeps.to_string();
-            self.line.extend_from_slice(s.as_bytes());
-            self.line.push(b',');
-            self.line.push(if o.terminated { b'1' } else { b'0' });
-            self.line.push(b',');
-            self.line.push(if o.truncated { b'1' } else { b'0' });
-            self.line.push(b',');
+            let mut digits = [0u8; 10];
+            let n = decimal(o.substeps, &mut digits);
+            self.push_field(&digits[10 - n..]);
+            self.push_field(if o.terminated { b"1" } else { b"0" });
+            self.push_field(if o.truncated { b"1" } else { b"0" });
         }
         if self.obstacles {
             self.num(o.forces.obstacle.norm());
             self.num(o.nearest_obstacle);
         }
         // Replace the trailing comma by the newline.
-        if let Some(last) = self.line.last_mut() {
-            *last = b'\n';
-        }
-        if self.line.len() >= CHUNK {
-            self.out.write_all(&self.line)?;
-            self.line.clear();
+        self.buf[self.pos - 1] = b'\n';
+        if self.pos >= CHUNK {
+            self.out.write_all(&self.buf[..self.pos])?;
+            self.pos = 0;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn short_copies_and_integers_are_exact() {
+        // Every length a field can have, against a plain slice copy.
+        let src: Vec<u8> = (b'a'..=b'z').chain(b'0'..=b'5').collect();
+        for n in 0..=32 {
+            let mut dst = [b'#'; 40];
+            put_short(&mut dst, &src[..n]);
+            assert_eq!(&dst[..n], &src[..n], "length {n}");
+            assert!(
+                dst[n..].iter().all(|&b| b == b'#'),
+                "length {n} wrote past its end"
+            );
+        }
+        for v in [0u32, 7, 10, 99, 1234, u32::MAX] {
+            let mut d = [0u8; 10];
+            let n = decimal(v, &mut d);
+            assert_eq!(std::str::from_utf8(&d[10 - n..]).unwrap(), v.to_string());
+        }
     }
 }
