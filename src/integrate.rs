@@ -201,6 +201,16 @@ pub struct SubstepRule {
 }
 
 impl SubstepRule {
+    /// 1 / (the resolution in force × (1 − margin)): the contact resolution when `coarse`.
+    #[inline(always)]
+    fn travel_scale(&self, coarse: bool) -> Real {
+        if coarse {
+            self.inv_contact_resolution
+        } else {
+            self.inv_resolution
+        }
+    }
+
     /// The rule's constants for `model`'s contact law, mass and integrator settings.
     pub fn new(model: &Model) -> Self {
         let law = &model.contact;
@@ -227,8 +237,8 @@ impl SubstepRule {
 /// estimate), decided without the cube root: the rule's three conditions, raised to powers,
 /// each with a relative margin so that rounding never turns a "no" of the full rule into a
 /// "yes" here. `vn2`: squared normal speed \[m²/s²\]; `push`: normal push \[N\];
-/// `travel`: normal travel in one step \[m\], `coarse`: whether the contact resolution
-/// applies. `false` means "compute it in full".
+/// `travel`: normal travel in one step over the resolution, less the margin
+/// ([`SubstepRule::travel_scale`]) \[m\]. `false` means "compute it in full".
 #[inline(always)]
 fn single_substep_suffices(
     model: &Model,
@@ -238,7 +248,6 @@ fn single_substep_suffices(
     vn2: Real,
     push: Real,
     travel: Real,
-    coarse: bool,
 ) -> bool {
     let tight = 1.0 - FAST_MARGIN;
     // Margins of 1e-9 dwarf the few-ulp differences between x, y here and in `substeps`.
@@ -258,12 +267,7 @@ fn single_substep_suffices(
         return false;
     }
     // Normal travel ≤ resolution × max(d_now, y^{2/3}, 1e-9).
-    let t = travel
-        * if coarse {
-            rule.inv_contact_resolution
-        } else {
-            rule.inv_resolution
-        };
+    let t = travel;
     t <= d_now || t <= 1e-9 || t * t * t <= y2
 }
 
@@ -300,16 +304,8 @@ pub fn substeps(model: &Model, rule: &SubstepRule, data: &Data) -> u32 {
     let normal_speed = if d_now <= 0.0 { approach } else { vn.abs() };
     let coarse = d_now > 0.0 && d_now - d_release > 2.0 * vn.abs() * dt;
     let vn2 = approach * approach;
-    if single_substep_suffices(
-        model,
-        rule,
-        data,
-        d_now,
-        vn2,
-        push,
-        normal_speed * dt,
-        coarse,
-    ) {
+    let travel = normal_speed * dt * rule.travel_scale(coarse);
+    if single_substep_suffices(model, rule, data, d_now, vn2, push, travel) {
         return 1;
     }
     let resolution = if coarse {
