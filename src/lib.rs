@@ -33,6 +33,7 @@ pub mod obstacles;
 pub mod plot;
 pub mod sim;
 pub mod spec;
+pub mod spec_paths;
 pub mod task;
 pub mod teleop;
 

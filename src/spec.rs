@@ -378,13 +378,11 @@ impl Spec {
         Ok(spec)
     }
 
-    /// Reads a (partial) spec file over the defaults.
+    /// Reads a (partial) spec file over the defaults; relative file paths in it are relative
+    /// to its folder ([`crate::spec_paths`]).
     pub fn load(path: &Path) -> Result<Self, SpecError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SpecError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
-        Self::from_toml_layers(&[(&path.display().to_string(), &text)])
+        let (origin, text) = crate::spec_paths::read_spec_file(path)?;
+        Self::from_toml_layers(&[(&origin, &text)])
     }
 
     /// The complete spec as TOML.

@@ -1,6 +1,7 @@
 //! The command line, run as the real binary in temporary folders.
 
 use std::fs;
+use std::path::Path;
 
 use crate::common::{run_in, tempdir};
 
@@ -263,4 +264,49 @@ fn failed_run_exits_1_and_leaves_no_dataset() {
     assert!(err.contains("step") && err.contains("position"), "{err}");
     let left: Vec<_> = fs::read_dir(dir.path().join("o")).unwrap().collect();
     assert!(left.is_empty(), "{left:?}");
+}
+
+#[test]
+fn paths_in_a_spec_file_are_relative_to_its_folder() {
+    // A spec kept next to its mesh, run from another working directory: the mesh is found
+    // beside the spec (before, the path was taken from the working directory and the run
+    // was refused).
+    let dir = tempdir();
+    let exp = dir.path().join("exp");
+    fs::create_dir(&exp).unwrap();
+    let shipped = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/cylinder");
+    fs::copy(format!("{shipped}.stl"), exp.join("tube.stl")).unwrap();
+    fs::copy(
+        format!("{shipped}.centerline.json"),
+        exp.join("tube.centerline.json"),
+    )
+    .unwrap();
+    fs::write(
+        exp.join("spec.toml"),
+        "[anatomy]\nkind = \"mesh\"\nfile = \"tube.stl\"\ncenterline = \"tube.centerline.json\"\n\
+         [task]\nduration = 0.01\n",
+    )
+    .unwrap();
+    let out = run_in(
+        dir.path(),
+        &["run", "--spec", "exp/spec.toml", "--out", "runs/rel"],
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    let spec = fs::read_to_string(dir.path().join("runs/rel/spec.toml")).unwrap();
+    let expected = format!(
+        "{:?}",
+        Path::new("exp").join("tube.stl").display().to_string()
+    );
+    assert!(spec.contains(&expected), "{spec}");
+    // From the spec's own folder the same spec works too.
+    let out = run_in(
+        &exp,
+        &["run", "--spec", "spec.toml", "--out", "../runs/here"],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }

@@ -158,7 +158,7 @@ impl BatchFile {
             layers.push(file_layer(origin, "base", &dir.join(file))?);
         }
         if let Some(t) = &self.spec {
-            layers.push((format!("{origin}: spec"), table_text(t)));
+            layers.push((format!("{origin}: spec"), spec_table_text(t, dir)));
         }
         Ok(layers)
     }
@@ -265,7 +265,7 @@ fn table_entry(origin: &str, dir: &Path, key: &str, t: &EntryTable) -> Result<En
         layers.push(mesh_layer(origin, key, &dir.join(m)));
     }
     if let Some(s) = &t.spec {
-        layers.push((format!("{origin}: {key}.spec"), table_text(s)));
+        layers.push((format!("{origin}: {key}.spec"), spec_table_text(s, dir)));
     }
     Ok(Entry {
         name: t.name.clone(),
@@ -368,7 +368,17 @@ fn file_layer(origin: &str, key: &str, path: &Path) -> Result<(String, String), 
             format!("{key}: cannot read {}: {e}", path.display()),
         )
     })?;
-    Ok((path.display().to_string(), text))
+    // Relative file paths in it are relative to its own folder.
+    let origin_file = path.display().to_string();
+    let dir = path.parent().unwrap_or_else(|| Path::new(""));
+    let text = crate::spec_paths::rebase_text(&text, &origin_file, dir).map_err(|source| {
+        BatchError::Spec {
+            origin: origin.into(),
+            entry: key.into(),
+            source,
+        }
+    })?;
+    Ok((origin_file, text))
 }
 
 fn mesh_layer(origin: &str, key: &str, path: &Path) -> (String, String) {
@@ -381,6 +391,14 @@ fn mesh_layer(origin: &str, key: &str, path: &Path) -> (String, String) {
     let mut t = toml::Table::new();
     t.insert("anatomy".into(), toml::Value::Table(anatomy));
     (format!("{origin}: {key} mesh"), table_text(&t))
+}
+
+/// An inline spec table of the batch file, its relative file paths rebased onto the batch
+/// file's folder `dir` (as in a spec file, [`crate::spec_paths`]).
+fn spec_table_text(t: &toml::Table, dir: &Path) -> String {
+    let mut v = toml::Value::Table(t.clone());
+    crate::spec_paths::rebase_paths(&mut v, dir);
+    toml::to_string(&v).expect("a TOML table always serializes")
 }
 
 fn table_text(t: &toml::Table) -> String {

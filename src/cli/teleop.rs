@@ -8,12 +8,13 @@ use endonav::mdp::RunOptions;
 use endonav::teleop::{Session, TeleopState};
 
 use crate::cli::BadInput;
-use crate::cli::run::resolve_spec;
+use crate::cli::run::resolve_spec_layers;
 
 /// Arguments of `endonav teleop`.
 #[derive(Debug, clap::Args)]
 pub struct TeleopArgs {
-    /// The vessel: a TOML file with an `[anatomy]` section (mesh files once meshes land).
+    /// The vessel: a mesh (STL, OBJ, VTP; start and target "auto") or a TOML file with an
+    /// `[anatomy]` section.
     #[arg(long)]
     pub anatomy: Option<PathBuf>,
     /// A (partial) TOML spec laid over the defaults and the preset.
@@ -40,21 +41,24 @@ pub struct TeleopArgs {
     pub quit_after: Option<f64>,
 }
 
-/// The anatomy file as a spec layer.
+/// The anatomy file as a spec layer: a TOML file with an `[anatomy]` section (its relative
+/// paths relative to its folder), or a vessel mesh (STL, OBJ, VTP) with start and target
+/// "auto", as `run --anatomy` takes it.
 fn anatomy_layer(path: &std::path::Path) -> anyhow::Result<String> {
     let is_toml = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("toml"));
     if !is_toml {
-        // Mesh anatomies (STL/OBJ) become `[anatomy] kind = "mesh"` here once they exist.
-        return Err(BadInput(format!(
-            "--anatomy {}: only TOML files with an [anatomy] section are supported in this build",
-            path.display()
-        ))
-        .into());
+        return Ok(format!(
+            "[anatomy]\nkind = \"mesh\"\nfile = {:?}\n[task]\nstart = \"auto\"\ntarget = \"auto\"\n",
+            path.display().to_string()
+        ));
     }
-    std::fs::read_to_string(path)
-        .map_err(|e| BadInput(format!("cannot read --anatomy {}: {e}", path.display())).into())
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| BadInput(format!("cannot read --anatomy {}: {e}", path.display())))?;
+    let origin = path.display().to_string();
+    let dir = path.parent().unwrap_or_else(|| std::path::Path::new(""));
+    Ok(endonav::spec_paths::rebase_text(&text, &origin, dir)?)
 }
 
 /// Opens the panel; returns when the window is closed.
@@ -66,12 +70,14 @@ pub fn run(args: TeleopArgs) -> anyhow::Result<()> {
         ))
         .into());
     }
-    let mut extra = Vec::new();
+    // The anatomy goes first (as `run --anatomy`): a preset or the spec may still set the
+    // start and target.
+    let mut pre = Vec::new();
     if let Some(a) = &args.anatomy {
-        extra.push(anatomy_layer(a)?);
+        pre.push(anatomy_layer(a)?);
     }
-    extra.push(format!("[task]\nduration = {:?}\n", args.duration));
-    let spec = resolve_spec(args.scenario.as_deref(), args.spec.as_deref(), &extra)?;
+    let extra = vec![format!("[task]\nduration = {:?}\n", args.duration)];
+    let spec = resolve_spec_layers(&pre, args.scenario.as_deref(), args.spec.as_deref(), &extra)?;
     let model = Arc::new(Model::compile(&spec)?);
     let opts = RunOptions {
         scenario: args.scenario.clone(),

@@ -1,0 +1,103 @@
+//! File paths inside a spec file are relative to that file's folder.
+//!
+//! A spec names files (a vessel mesh, its centerline, a flow waveform table, a dataset to
+//! replay, an ONNX policy). When the spec comes from a file, a relative path in it means "next
+//! to this file", as in Cargo manifests: `endonav run --spec exp/spec.toml` with
+//! `file = "aorta.stl"` reads `exp/aorta.stl` whatever the working directory. Specs given as
+//! text (command-line `--set`-style layers, the Python binding) keep paths relative to the
+//! working directory.
+
+use std::path::Path;
+
+use crate::error::SpecError;
+
+/// The dotted keys whose values are file paths.
+pub const PATH_KEYS: [&str; 5] = [
+    "anatomy.file",
+    "anatomy.centerline",
+    "flow.table",
+    "controller.replay",
+    "controller.policy",
+];
+
+/// Rewrites every relative path of [`PATH_KEYS`] in `value` as `dir` joined with it.
+/// Absolute paths, and values that are not strings (left for the spec's own error), stay.
+pub fn rebase_paths(value: &mut toml::Value, dir: &Path) {
+    for key in PATH_KEYS {
+        let mut node = Some(&mut *value);
+        for part in key.split('.') {
+            node = node.and_then(|n| n.get_mut(part));
+        }
+        if let Some(toml::Value::String(s)) = node {
+            let p = Path::new(s.as_str());
+            if p.is_relative()
+                && let Some(joined) = dir.join(p).to_str()
+            {
+                *s = joined.to_owned();
+            }
+        }
+    }
+}
+
+/// The TOML `text` of the spec file `origin` (for errors) found in `dir`, with its relative
+/// paths rebased onto `dir` ([`rebase_paths`]), as TOML text again.
+pub fn rebase_text(text: &str, origin: &str, dir: &Path) -> Result<String, SpecError> {
+    let mut value: toml::Value = toml::from_str(text).map_err(|e| SpecError::Parse {
+        origin: origin.to_string(),
+        message: e.to_string(),
+    })?;
+    rebase_paths(&mut value, dir);
+    Ok(toml::to_string(&value).expect("a parsed TOML document always serializes"))
+}
+
+/// Reads the spec file at `path` with its relative paths rebased onto its folder; returns
+/// `(origin, text)`, a layer for [`Spec::from_toml_layers`](crate::spec::Spec::from_toml_layers).
+pub fn read_spec_file(path: &Path) -> Result<(String, String), SpecError> {
+    let text = std::fs::read_to_string(path).map_err(|source| SpecError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let origin = path.display().to_string();
+    let dir = path.parent().unwrap_or_else(|| Path::new(""));
+    let text = rebase_text(&text, &origin, dir)?;
+    Ok((origin, text))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn relative_paths_move_next_to_the_file_and_others_stay() {
+        let text = "[anatomy]\nkind = \"mesh\"\nfile = \"aorta.stl\"\ncenterline = \"/abs/c.csv\"\n\
+                    [flow]\ntable = \"w/flow.csv\"\n[controller]\npolicy = 3\n";
+        let out = rebase_text(text, "t.toml", Path::new("exp")).unwrap();
+        let v: toml::Value = toml::from_str(&out).unwrap();
+        let file = Path::new("exp").join("aorta.stl");
+        assert_eq!(v["anatomy"]["file"].as_str(), file.to_str());
+        assert_eq!(v["anatomy"]["centerline"].as_str(), Some("/abs/c.csv"));
+        let table = Path::new("exp").join("w/flow.csv");
+        assert_eq!(v["flow"]["table"].as_str(), table.to_str());
+        // Not a string: left for the spec's type error.
+        assert_eq!(v["controller"]["policy"].as_integer(), Some(3));
+        // A file in the working directory (empty parent) changes nothing.
+        let same = rebase_text(text, "t.toml", Path::new("")).unwrap();
+        let v: toml::Value = toml::from_str(&same).unwrap();
+        assert_eq!(v["anatomy"]["file"].as_str(), Some("aorta.stl"));
+    }
+
+    #[test]
+    fn every_path_key_is_a_spec_key() {
+        // A renamed spec field would silently stop being rebased: each key must exist in the
+        // complete default spec (as a path it is unset there, so check its parent table and
+        // that the spec accepts a string at it).
+        for key in PATH_KEYS {
+            let (table, field) = key.split_once('.').unwrap();
+            let layer = format!("[{table}]\n{field} = \"x\"\n");
+            let r = crate::spec::Spec::from_toml_layers(&[("t", &layer)]);
+            if let Err(SpecError::Parse { message, .. }) = &r {
+                assert!(!message.contains("unknown field"), "{key}: {message}");
+            }
+        }
+    }
+}
