@@ -20,8 +20,10 @@ pub const PATH_KEYS: [&str; 5] = [
     "controller.policy",
 ];
 
-/// Rewrites every relative path of [`PATH_KEYS`] in `value` as `dir` joined with it.
-/// Absolute paths, and values that are not strings (left for the spec's own error), stay.
+/// Rewrites every relative path of [`PATH_KEYS`] in `value` as the absolute path of `dir`
+/// joined with it (absolute, so that the complete spec a run writes, `spec.toml`, names the
+/// same files from any working directory). Absolute paths, and values that are not strings
+/// (left for the spec's own error), stay.
 pub fn rebase_paths(value: &mut toml::Value, dir: &Path) {
     for key in PATH_KEYS {
         let mut node = Some(&mut *value);
@@ -30,10 +32,13 @@ pub fn rebase_paths(value: &mut toml::Value, dir: &Path) {
         }
         if let Some(toml::Value::String(s)) = node {
             let p = Path::new(s.as_str());
-            if p.is_relative()
-                && let Some(joined) = dir.join(p).to_str()
-            {
-                *s = joined.to_owned();
+            if !p.is_relative() {
+                continue;
+            }
+            let joined = dir.join(p);
+            let joined = std::path::absolute(&joined).unwrap_or(joined);
+            if let Some(text) = joined.to_str() {
+                *s = text.to_owned();
             }
         }
     }
@@ -71,19 +76,23 @@ mod tests {
     fn relative_paths_move_next_to_the_file_and_others_stay() {
         let text = "[anatomy]\nkind = \"mesh\"\nfile = \"aorta.stl\"\ncenterline = \"/abs/c.csv\"\n\
                     [flow]\ntable = \"w/flow.csv\"\n[controller]\npolicy = 3\n";
+        let cwd = std::env::current_dir().unwrap();
         let out = rebase_text(text, "t.toml", Path::new("exp")).unwrap();
         let v: toml::Value = toml::from_str(&out).unwrap();
-        let file = Path::new("exp").join("aorta.stl");
+        let file = cwd.join("exp").join("aorta.stl");
         assert_eq!(v["anatomy"]["file"].as_str(), file.to_str());
         assert_eq!(v["anatomy"]["centerline"].as_str(), Some("/abs/c.csv"));
-        let table = Path::new("exp").join("w/flow.csv");
+        let table = cwd.join("exp").join("w/flow.csv");
         assert_eq!(v["flow"]["table"].as_str(), table.to_str());
         // Not a string: left for the spec's type error.
         assert_eq!(v["controller"]["policy"].as_integer(), Some(3));
-        // A file in the working directory (empty parent) changes nothing.
+        // A file in the working directory (empty parent): the working directory's path.
         let same = rebase_text(text, "t.toml", Path::new("")).unwrap();
         let v: toml::Value = toml::from_str(&same).unwrap();
-        assert_eq!(v["anatomy"]["file"].as_str(), Some("aorta.stl"));
+        assert_eq!(
+            v["anatomy"]["file"].as_str(),
+            cwd.join("aorta.stl").to_str()
+        );
     }
 
     #[test]

@@ -294,11 +294,14 @@ fn paths_in_a_spec_file_are_relative_to_its_folder() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{err}");
     let spec = fs::read_to_string(dir.path().join("runs/rel/spec.toml")).unwrap();
-    let expected = format!(
-        "{:?}",
-        Path::new("exp").join("tube.stl").display().to_string()
+    // The complete spec names the mesh by its absolute path.
+    let written: toml::Value = toml::from_str(&spec).unwrap();
+    let file = Path::new(written["anatomy"]["file"].as_str().unwrap());
+    assert!(file.is_absolute(), "{spec}");
+    assert_eq!(
+        fs::canonicalize(file).unwrap(),
+        fs::canonicalize(exp.join("tube.stl")).unwrap()
     );
-    assert!(spec.contains(&expected), "{spec}");
     // From the spec's own folder the same spec works too.
     let out = run_in(
         &exp,

@@ -8,6 +8,9 @@ from typing import Any, List, Optional, Sequence, Tuple
 
 Layer = Tuple[str, str]
 
+#: Prefix of a layer's origin that marks it as read from the file named after it.
+FILE_ORIGIN = "file:"
+
 
 def _toml_value(v: Any) -> str:
     if isinstance(v, bool):
@@ -56,7 +59,9 @@ def to_layer(spec: Any, origin: str) -> Optional[Layer]:
     ):
         path = os.fspath(spec)
         with open(path, encoding="utf-8") as f:
-            return (path, f.read())
+            # The marker tells the simulator this layer is a file: its relative paths
+            # (anatomy.file, …) are then relative to the file's folder, as for `endonav run`.
+            return (FILE_ORIGIN + path, f.read())
     if isinstance(spec, str):
         return (origin, spec)
     raise TypeError(f"spec must be TOML text, a dict or a path, not {type(spec).__name__}")

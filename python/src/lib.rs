@@ -41,6 +41,9 @@ fn obs_of(sim: &Simulation) -> [f64; OBS_DIM] {
     )
 }
 
+/// Prefix of a layer origin naming the spec file it was read from (python/endonav/_spec.py).
+const FILE_ORIGIN: &str = "file:";
+
 /// Compiles the spec made of `layers` (origin, TOML text) over the defaults, after the
 /// scenario preset `scenario` if given — the same order as `endonav run`.
 fn compile(scenario: Option<&str>, layers: &[(String, String)]) -> PyResult<Arc<Model>> {
@@ -55,7 +58,21 @@ fn compile(scenario: Option<&str>, layers: &[(String, String)]) -> PyResult<Arc<
         })?;
         all.push((format!("scenario {name}"), s.toml.to_string()));
     }
-    all.extend(layers.iter().cloned());
+    for (origin, text) in layers {
+        // A layer read from a spec file (origin "file:PATH"): its relative paths are relative
+        // to the file's folder, as for `endonav run --spec`.
+        match origin.strip_prefix(FILE_ORIGIN) {
+            Some(path) => {
+                let dir = std::path::Path::new(path)
+                    .parent()
+                    .unwrap_or_else(|| std::path::Path::new(""));
+                let text = endonav::spec_paths::rebase_text(text, path, dir)
+                    .map_err(|e| PyValueError::new_err(e.to_string()))?;
+                all.push((path.to_string(), text));
+            }
+            None => all.push((origin.clone(), text.clone())),
+        }
+    }
     let refs: Vec<(&str, &str)> = all.iter().map(|(a, b)| (a.as_str(), b.as_str())).collect();
     let spec = Spec::from_toml_layers(&refs).map_err(|e| PyValueError::new_err(e.to_string()))?;
     let model = Model::compile(&spec).map_err(|e| PyValueError::new_err(e.to_string()))?;

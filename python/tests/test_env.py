@@ -93,3 +93,25 @@ def test_rollout_equals_the_cli_run_of_the_same_spec_and_actions(tmp_path, endon
     got = np.array(got)
     assert got.shape == rows[:, :12].shape
     assert np.array_equal(got, rows[:, :12]), np.abs(got - rows[:, :12]).max(axis=0)
+
+
+def test_paths_in_a_spec_file_are_relative_to_its_folder(tmp_path, monkeypatch):
+    # A spec kept next to its mesh (relative `file = "tube.stl"`), opened from another
+    # working directory: the mesh is found beside the spec, as `endonav run --spec` does.
+    import shutil
+    from pathlib import Path
+
+    shipped = Path(__file__).resolve().parents[2] / "meshes"
+    exp = tmp_path / "exp"
+    exp.mkdir()
+    shutil.copy(shipped / "cylinder.stl", exp / "tube.stl")
+    shutil.copy(shipped / "cylinder.centerline.json", exp / "tube.centerline.json")
+    spec = exp / "spec.toml"
+    spec.write_text(
+        '[anatomy]\nkind = "mesh"\nfile = "tube.stl"\ncenterline = "tube.centerline.json"\n'
+        "[task]\nduration = 0.02\n"
+    )
+    monkeypatch.chdir(tmp_path)
+    env = endonav.VesselNavEnv(spec_file=spec)
+    obs, _ = env.reset(seed=0)
+    assert np.all(np.isfinite(obs))
