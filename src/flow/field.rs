@@ -245,9 +245,64 @@ impl Flow {
 }
 
 impl Network {
-    /// The nearest branches to `p` (at most [`MAX_BLEND`]), closest first.
+    /// The nearest branches to `p` (at most [`MAX_BLEND`]), closest first; with at most
+    /// [`MAX_BLEND`] branches, only those that can have a blend weight (the others are left
+    /// out, which changes no result: [`Network::blended`] gives them weight 0).
+    ///
+    /// A branch is left out when its certified lower bound L on the distance exceeds the
+    /// nearest distance found so far plus `blend` × its largest radius (with a relative 1e-9
+    /// margin): then d − d_min > blend · R(s) at any of its points, the smoothstep argument is
+    /// negative, and it is not the nearest either.
     #[inline]
     fn nearest(&self, p: &Vec3) -> ([BranchHit; MAX_BLEND], usize) {
+        let nb = self.branches.len();
+        if nb > MAX_BLEND {
+            return self.nearest_all(p);
+        }
+        let mut lbs = [0.0; MAX_BLEND];
+        let mut first = 0;
+        for (b, br) in self.branches.iter().enumerate() {
+            lbs[b] = br.lower_bound(p);
+            if lbs[b] < lbs[first] {
+                first = b;
+            }
+        }
+        let mut hits = [BranchHit::default(); MAX_BLEND];
+        hits[0] = self.branches[first].project(p, first);
+        let mut count = 1;
+        let mut d_min = hits[0].distance;
+        let blend = self.blend.max(0.0);
+        for (b, br) in self.branches.iter().enumerate() {
+            if b == first {
+                continue;
+            }
+            let reach = d_min + blend * br.max_radius() * (1.0 + 1e-9);
+            if lbs[b] > reach * (1.0 + 1e-9) {
+                continue;
+            }
+            hits[count] = br.project(p, b);
+            d_min = d_min.min(hits[count].distance);
+            count += 1;
+        }
+        // Closest first, ties by branch index: the order of `nearest_all`'s stable insertion.
+        let key = |h: &BranchHit| (h.distance, h.branch);
+        for k in 1..count {
+            let cur = hits[k];
+            let mut i = k;
+            while i > 0 && {
+                let (a, c) = (key(&hits[i - 1]), key(&cur));
+                a.0 > c.0 || (a.0 == c.0 && a.1 > c.1)
+            } {
+                hits[i] = hits[i - 1];
+                i -= 1;
+            }
+            hits[i] = cur;
+        }
+        (hits, count)
+    }
+
+    /// The nearest [`MAX_BLEND`] branches to `p` over every branch, closest first.
+    fn nearest_all(&self, p: &Vec3) -> ([BranchHit; MAX_BLEND], usize) {
         let mut hits = [BranchHit::default(); MAX_BLEND];
         let mut count = 0;
         for (b, br) in self.branches.iter().enumerate() {
@@ -327,6 +382,67 @@ impl FlowField for Flow {
                 let (hits, count) = n.nearest(p);
                 n.blended(&hits[..count], |h| n.branch_velocity(h, w, t))
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+
+    use super::*;
+    use crate::flow::spec::FlowSpec;
+
+    /// The branch-pruned `nearest` blends exactly what the scan of every branch blends: the
+    /// velocity and the local radius are equal bit for bit, on the shipped bifurcation
+    /// (Poiseuille, blend 1) and with blending off, at random points in and around the lumen,
+    /// the junction included.
+    #[test]
+    fn pruned_branches_change_no_bit() {
+        let file = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/meshes/bifurcation.centerline.json"
+        );
+        let g =
+            crate::geometry::centerline::read_centerline_json(std::path::Path::new(file)).unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        for blend in [1.0, 0.0, 3.0] {
+            let spec = FlowSpec {
+                profile: ProfileKind::Poiseuille,
+                blend,
+                ..FlowSpec::default()
+            };
+            let Flow::Network(n) = Flow::compile(&spec, &g, 1060.0, 3.5e-3).unwrap() else {
+                panic!("a network");
+            };
+            let mut pruned = 0;
+            for t in 0..20_000 {
+                let p = if t % 3 == 0 {
+                    // Around the junction at (12, 0, 1.5) mm.
+                    Vec3::new(0.012, 0.0, 0.0015)
+                        + Vec3::new(
+                            rng.random_range(-4e-3..4e-3),
+                            rng.random_range(-4e-3..4e-3),
+                            rng.random_range(-2e-3..2e-3),
+                        )
+                } else {
+                    Vec3::new(
+                        rng.random_range(-2e-3..0.024),
+                        rng.random_range(-9e-3..9e-3),
+                        rng.random_range(-1e-3..4e-3),
+                    )
+                };
+                let (fast, nf) = n.nearest(&p);
+                let (all, na) = n.nearest_all(&p);
+                pruned += (nf < na) as usize;
+                let f = |h: &BranchHit| n.branch_velocity(h, 0.1, 0.0);
+                assert_eq!(n.blended(&fast[..nf], f), n.blended(&all[..na], f), "{p:?}");
+                let r = |h: &BranchHit| h.radius;
+                assert_eq!(n.blended(&fast[..nf], r), n.blended(&all[..na], r), "{p:?}");
+                assert_eq!(fast[0], all[0]);
+            }
+            // Most points are far from the other branches: pruning is exercised.
+            assert!(pruned > 5_000, "{pruned}");
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use crate::error::SpecError;
 use crate::flow::spec::Split;
-use crate::geometry::centerline::CenterlineGraph;
+use crate::geometry::centerline::{AxialChunks, CenterlineGraph};
 use crate::math::{MIN_VAL, Vec3};
 
 /// One branch as the flow field sees it (precomputed segment data, smoothed tangents).
@@ -19,53 +19,20 @@ pub struct FlowBranch {
     tangents: Vec<Vec3>,
     /// Lumen radius at each point \[m\].
     radii: Vec<f64>,
-    /// Runs of consecutive segments with a sphere enclosing them (centre \[m\], radius \[m\],
-    /// first segment, one past the last), so that a projection skips every run that cannot
-    /// hold a closer point than the best so far.
-    chunks: Vec<Chunk>,
+    /// Nearly straight runs of segments with certified distance bounds
+    /// ([`AxialChunks`]): a projection tests only the segments that can be nearest.
+    axial: AxialChunks,
+    /// Largest radius \[m\].
+    r_max: f64,
     /// Share of the inlet flow rate carried by this branch \[-\].
     pub fraction: f64,
     /// `fraction · R_in²` \[m²\]: the local mean speed is w(t) · scale / R(s)².
     pub scale: f64,
 }
 
-/// A run of segments and a sphere enclosing them.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Chunk {
-    centre: Vec3,
-    /// Enclosing radius \[m\].
-    radius: f64,
-    start: usize,
-    end: usize,
-}
-
-/// Segments per chunk for a polyline of `n` segments (≈ √n: as many sphere tests as segment
-/// tests in the nearest chunk).
-fn chunk_len(n: usize) -> usize {
-    ((n as f64).sqrt().ceil() as usize).max(4)
-}
-
-/// The chunks of a polyline with `points`.
-fn chunks_of(points: &[Vec3]) -> Vec<Chunk> {
-    let n = points.len() - 1;
-    let len = chunk_len(n);
-    (0..n)
-        .step_by(len)
-        .map(|start| {
-            let end = (start + len).min(n);
-            let pts = &points[start..=end];
-            let centre = pts.iter().sum::<Vec3>() / pts.len() as f64;
-            let radius = pts.iter().map(|q| (q - centre).norm()).fold(0.0, f64::max);
-            Chunk {
-                centre,
-                // Rounding margin: the bound below must never exclude the true nearest.
-                radius: radius * (1.0 + 1e-12) + 1e-15,
-                start,
-                end,
-            }
-        })
-        .collect()
-}
+/// Chunk straightness, as a fraction of the branch's smallest radius \[-\]: a bound excludes
+/// a neighbouring segment unless the point's foot is within about √(2 R ε) of their joint.
+const CHUNK_DEVIATION: f64 = 0.01;
 
 /// Where a point projects on one branch.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -83,27 +50,56 @@ pub struct BranchHit {
 }
 
 impl FlowBranch {
-    /// Closest point of this branch to `p`, brute force over its segments.
+    /// Closest point of this branch to `p`: the first nearest segment by index, as a scan of
+    /// every segment would find it (bit for bit), testing only the segments the chunk bounds
+    /// cannot exclude.
     #[inline]
     pub fn project(&self, p: &Vec3, branch: usize) -> BranchHit {
         let mut best = (f64::INFINITY, 0usize, 0.0);
-        // Chunks in order; one is skipped when its sphere's nearest point is no closer than
-        // the best segment so far (the result, first minimum by index, is the full scan's).
-        for c in &self.chunks {
-            let gap = (p - c.centre).norm() - c.radius;
-            if gap > 0.0 && gap * gap >= best.0 {
-                continue;
+        self.axial.search(p, |i| {
+            let d = p - self.points[i];
+            let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
+            let e = d - self.dirs[i] * x;
+            let d2 = e.norm_squared();
+            // (distance, index)-lexicographic: the segments come in the search's order.
+            if d2 < best.0 || (d2 == best.0 && i < best.1) {
+                best = (d2, i, x);
             }
-            for i in c.start..c.end {
-                let d = p - self.points[i];
-                let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
-                let e = d - self.dirs[i] * x;
-                let d2 = e.norm_squared();
-                if d2 < best.0 {
-                    best = (d2, i, x);
-                }
+            best.0
+        });
+        self.hit(p, branch, best)
+    }
+
+    /// A certified lower bound on the distance from `p` to this branch \[m\].
+    #[inline]
+    pub(crate) fn lower_bound(&self, p: &Vec3) -> f64 {
+        self.axial.lower_bound(p)
+    }
+
+    /// Largest radius of the branch \[m\].
+    pub(crate) fn max_radius(&self) -> f64 {
+        self.r_max
+    }
+
+    /// [`FlowBranch::project`] by a scan of every segment (the definition).
+    #[cfg(test)]
+    fn project_scan(&self, p: &Vec3, branch: usize) -> BranchHit {
+        let mut best = (f64::INFINITY, 0usize, 0.0);
+        for i in 0..self.lens.len() {
+            let d = p - self.points[i];
+            let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
+            let e = d - self.dirs[i] * x;
+            let d2 = e.norm_squared();
+            if d2 < best.0 {
+                best = (d2, i, x);
             }
         }
+        self.hit(p, branch, best)
+    }
+
+    /// The hit of segment `i` at foot parameter `x` \[m\], `d2` \[m²\] away.
+    #[inline]
+    fn hit(&self, p: &Vec3, branch: usize, best: (f64, usize, f64)) -> BranchHit {
         let (d2, i, x) = best;
         let u = x / self.lens[i].max(MIN_VAL);
         let e = p - self.points[i] - self.dirs[i] * x;
@@ -195,8 +191,10 @@ pub fn build(graph: &CenterlineGraph, split: &Split) -> Result<Vec<FlowBranch>, 
             });
         }
         tangents.push(dirs[n - 2]);
+        let r_min = br.radii.iter().cloned().fold(f64::INFINITY, f64::min);
         out.push(FlowBranch {
-            chunks: chunks_of(&br.points),
+            axial: AxialChunks::new(&br.points, CHUNK_DEVIATION * r_min),
+            r_max: br.radii.iter().cloned().fold(0.0, f64::max),
             points: br.points.clone(),
             dirs,
             lens,
@@ -356,43 +354,59 @@ mod tests {
         assert!(build(&g, &Split::default()).is_err());
     }
 
-    /// The chunked projection equals the plain scan of every segment (the definition of the
-    /// nearest point), on a wavy 200-segment branch and random points around it.
+    /// The bounded projection equals the plain scan of every segment (the definition of the
+    /// nearest point) in every output bit, on a wavy 200-segment branch, a straight one and
+    /// the shipped bifurcation's centerline, at random points around them and on vertices.
     #[test]
-    fn chunked_projection_equals_the_full_scan() {
+    fn bounded_projection_equals_the_full_scan() {
         use rand::{Rng, SeedableRng};
         let n = 201;
-        let points: Vec<Vec3> = (0..n)
+        let wavy: Vec<Vec3> = (0..n)
             .map(|i| {
                 let s = i as f64 * 1e-3;
                 Vec3::new(s, 2e-3 * (s * 40.0).sin(), 1e-3 * (s * 25.0).cos())
             })
             .collect();
-        let g = CenterlineGraph {
-            branches: vec![Branch::new(points.clone(), vec![1e-3; n])],
-        };
-        let b = build(&g, &Split::default()).unwrap();
-        assert!(b[0].chunks.len() > 5);
+        let straight: Vec<Vec3> = (0..48)
+            .map(|i| Vec3::new(2.5e-4 * i as f64, 0.0, 0.0))
+            .collect();
+        let mut graphs = vec![
+            CenterlineGraph {
+                branches: vec![Branch::new(wavy, vec![1e-3; n])],
+            },
+            CenterlineGraph {
+                branches: vec![Branch::new(straight, vec![1.5e-3; 48])],
+            },
+        ];
+        let file = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/meshes/bifurcation.centerline.json"
+        );
+        graphs.push(
+            crate::geometry::centerline::read_centerline_json(std::path::Path::new(file)).unwrap(),
+        );
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-        for _ in 0..2000 {
-            let p = Vec3::new(
-                rng.random_range(-0.02..0.22),
-                rng.random_range(-5e-3..5e-3),
-                rng.random_range(-5e-3..5e-3),
-            );
-            let mut best = (f64::INFINITY, 0usize);
-            for i in 0..n - 1 {
-                let d = p - points[i];
-                let seg = points[i + 1] - points[i];
-                let len = seg.norm();
-                let x = d.dot(&(seg / len)).clamp(0.0, len);
-                let d2 = (d - seg / len * x).norm_squared();
-                if d2 < best.0 {
-                    best = (d2, i);
+        for g in &graphs {
+            let b = build(g, &Split::default()).unwrap();
+            for (k, br) in b.iter().enumerate() {
+                let r = br.max_radius();
+                for t in 0..4000 {
+                    let v = br.points[rng.random_range(0..br.points.len())];
+                    let p = if t % 50 == 0 {
+                        v
+                    } else {
+                        let w = if t % 2 == 0 { 1.2 * r } else { 10.0 * r };
+                        v + Vec3::new(
+                            rng.random_range(-w..w),
+                            rng.random_range(-w..w),
+                            rng.random_range(-w..w),
+                        )
+                    };
+                    let (h, full) = (br.project(&p, k), br.project_scan(&p, k));
+                    assert_eq!(h, full, "{p:?}");
+                    assert!(br.lower_bound(&p) <= h.distance);
                 }
             }
-            let h = b[0].project(&p, 0);
-            assert!((h.distance - best.0.sqrt()).abs() <= 1e-15, "{p:?}");
         }
     }
 

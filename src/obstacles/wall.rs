@@ -6,10 +6,18 @@ use std::sync::Arc;
 use rand::Rng;
 
 use crate::geometry::Anatomy;
-use crate::geometry::centerline::{Branch, CenterlineGraph};
+use crate::geometry::centerline::{
+    AxialChunks, Branch, CenterlineGraph, CenterlineProjection, project_on_segment,
+};
 use crate::geometry::mesh::TriangleMesh;
 use crate::math::{MIN_VAL, Real, Vec3};
-use crate::obstacles::lumen_grid::{SegmentGrid, SegmentRef};
+use crate::obstacles::lumen_grid::SegmentRef;
+
+/// Chunk straightness of the bounded nearest-segment search, as a fraction of the branch's
+/// smallest radius \[-\] ([`AxialChunks`]).
+const CHUNK_DEVIATION: Real = 0.01;
+/// Most branches the pruned check orders on the stack (more: every branch is tested).
+const MAX_PRUNED: usize = 16;
 use crate::obstacles::tube_mesh;
 
 /// Where a point lies relative to one branch's polyline.
@@ -42,42 +50,63 @@ fn branch_distance_over(
     p: &Vec3,
     segs: impl Iterator<Item = usize>,
 ) -> BranchDistance {
-    let mut best = BranchDistance {
-        full: Real::INFINITY,
-        radial: Real::INFINITY,
-        radius: 0.0,
-        beyond: 0.0,
-        at_start: false,
-        seg: 0,
-    };
-    let last = br.points.len().saturating_sub(2);
+    let mut best = NO_DISTANCE;
     for i in segs {
-        let a = br.points[i];
-        let seg = br.points[i + 1] - a;
-        let len2 = seg.norm_squared().max(MIN_VAL);
-        let len = len2.sqrt();
-        let raw = (p - a).dot(&seg) / len2;
-        let u = raw.clamp(0.0, 1.0);
-        let q = a + seg * u;
-        let full = (p - q).norm();
-        if full < best.full {
-            let along = (raw - u) * len;
-            let beyond = if (i == 0 && along < 0.0) || (i == last && along > 0.0) {
-                along.abs()
-            } else {
-                0.0
-            };
-            best = BranchDistance {
-                full,
-                radial: ((p - q) - seg / len * along).norm(),
-                radius: br.radii[i] + (br.radii[i + 1] - br.radii[i]) * u,
-                beyond,
-                at_start: i == 0 && along < 0.0,
-                seg: i,
-            };
-        }
+        consider(br, p, i, &mut best);
     }
     best
+}
+
+/// [`branch_distance`] testing only the segments the chunk bounds of `axial` cannot exclude
+/// (the same result, bit for bit: [`AxialChunks::search`]).
+#[inline]
+fn branch_distance_bounded(br: &Branch, axial: &AxialChunks, p: &Vec3) -> BranchDistance {
+    let mut best = NO_DISTANCE;
+    axial.search(p, |i| {
+        consider(br, p, i, &mut best);
+        best.full * best.full
+    });
+    best
+}
+
+const NO_DISTANCE: BranchDistance = BranchDistance {
+    full: Real::INFINITY,
+    radial: Real::INFINITY,
+    radius: 0.0,
+    beyond: 0.0,
+    at_start: false,
+    seg: 0,
+};
+
+/// Replaces `best` by segment `i` of `br` when `i` is nearer to `p`, or as near with a
+/// smaller index (in ascending order this is the strict first minimum).
+#[inline]
+fn consider(br: &Branch, p: &Vec3, i: usize, best: &mut BranchDistance) {
+    let last = br.points.len().saturating_sub(2);
+    let a = br.points[i];
+    let seg = br.points[i + 1] - a;
+    let len2 = seg.norm_squared().max(MIN_VAL);
+    let len = len2.sqrt();
+    let raw = (p - a).dot(&seg) / len2;
+    let u = raw.clamp(0.0, 1.0);
+    let q = a + seg * u;
+    let full = (p - q).norm();
+    if full < best.full || (full == best.full && i < best.seg) {
+        let along = (raw - u) * len;
+        let beyond = if (i == 0 && along < 0.0) || (i == last && along > 0.0) {
+            along.abs()
+        } else {
+            0.0
+        };
+        *best = BranchDistance {
+            full,
+            radial: ((p - q) - seg / len * along).norm(),
+            radius: br.radii[i] + (br.radii[i + 1] - br.radii[i]) * u,
+            beyond,
+            at_start: i == 0 && along < 0.0,
+            seg: i,
+        };
+    }
 }
 
 /// Where a point sits relative to the lumen.
@@ -113,8 +142,10 @@ pub struct ObstacleWall {
     /// Largest |dR/ds| along the centerline \[-\]: the lumen clearance of a point changes by
     /// at most (1 + this) times its displacement.
     pub radius_slope: Real,
-    /// Segments near each grid cell, for [`ObstacleWall::check`].
-    grid: Arc<SegmentGrid>,
+    /// Chunk bounds of each branch, for [`ObstacleWall::check`].
+    axial: Arc<Vec<AxialChunks>>,
+    /// Largest radius of each branch \[m\].
+    r_max: Arc<Vec<Real>>,
 }
 
 impl ObstacleWall {
@@ -134,7 +165,23 @@ impl ObstacleWall {
             .fold(0.0, Real::max);
         Self {
             mesh: Arc::new(mesh),
-            grid: Arc::new(SegmentGrid::new(&centerline)),
+            axial: Arc::new(
+                centerline
+                    .branches
+                    .iter()
+                    .map(|br| {
+                        let r_min = br.radii.iter().cloned().fold(Real::INFINITY, Real::min);
+                        AxialChunks::new(&br.points, CHUNK_DEVIATION * r_min)
+                    })
+                    .collect(),
+            ),
+            r_max: Arc::new(
+                centerline
+                    .branches
+                    .iter()
+                    .map(|br| br.radii.iter().cloned().fold(0.0, Real::max))
+                    .collect(),
+            ),
             centerline,
             inscribed: (std::f64::consts::PI / sides.max(3) as Real).cos(),
             radius_slope,
@@ -153,21 +200,91 @@ impl ObstacleWall {
 
     /// Classifies the point `p` for a body of bounding radius `a` \[m\].
     ///
-    /// Inside the lumen only the segments the grid lists for `p`'s cell are tested (the
-    /// answer is the full scan's, `lumen_grid`); elsewhere every segment is.
+    /// Equal to [`ObstacleWall::check_full`], bit for bit, at the cost of a few segment
+    /// tests: each branch's nearest segment comes from its chunk bounds, and a branch whose
+    /// clearance cannot reach the best one found is skipped (`check_segment`).
     pub fn check(&self, p: &Vec3, a: Real) -> LumenCheck {
         self.check_segment(p, a).0
     }
 
     /// [`ObstacleWall::check`], and the nearest segment of the branch giving the clearance
     /// when inside.
+    ///
+    /// Branches are visited by increasing lower bound L_b on their distance. Once some
+    /// clearance c ≥ 0 is found, a branch with R_max,b · inscribed − L_b − a below c (less a
+    /// relative 1e-9 for rounding) cannot give the largest clearance, nor tie it; the
+    /// answer is then `Inside`, for which the skipped branches play no part.
     pub(crate) fn check_segment(&self, p: &Vec3, a: Real) -> (LumenCheck, Option<SegmentRef>) {
-        if let Some(list) = self.grid.cell_of(p)
-            && let Some((c, seg)) = self.check_listed(list, p, a)
-        {
-            return (c, Some(seg));
+        let nb = self.centerline.branches.len();
+        if nb > MAX_PRUNED || self.axial.len() != nb {
+            return self
+                .check_full_segment(p, a, |b| branch_distance(&self.centerline.branches[b], p));
         }
-        self.check_full_segment(p, a)
+        let mut lbs = [0.0; MAX_PRUNED];
+        let mut order = [0usize; MAX_PRUNED];
+        for b in 0..nb {
+            lbs[b] = self.axial[b].lower_bound(p);
+            let mut k = b;
+            while k > 0 && lbs[order[k - 1]] > lbs[b] {
+                order[k] = order[k - 1];
+                k -= 1;
+            }
+            order[k] = b;
+        }
+        let mut best_clear = Real::NEG_INFINITY;
+        let mut best: Option<(usize, Real, usize)> = None;
+        let mut exited = false;
+        for &b in &order[..nb] {
+            let ub = self.r_max[b] * self.inscribed - lbs[b] - a;
+            let slack = 1e-9 * (self.r_max[b] + lbs[b] + a.abs());
+            if best_clear >= 0.0 && ub + slack < best_clear {
+                continue;
+            }
+            let br = &self.centerline.branches[b];
+            let d = branch_distance_bounded(br, &self.axial[b], p);
+            let Some(clear) = self.clearance_of(br, &d, a, &mut exited) else {
+                continue;
+            };
+            // The first largest by branch index, as the full check's ascending loop.
+            if clear > best_clear || (clear == best_clear && best.is_some_and(|x| b < x.0)) {
+                best_clear = clear;
+                best = Some((b, d.radius * self.inscribed, d.seg));
+            }
+        }
+        self.conclude(p, best_clear, best, exited)
+    }
+
+    /// [`CenterlineGraph::project`] of the wall's centerline, bit for bit, testing only the
+    /// segments the chunk bounds cannot exclude and skipping a branch whose lower bound
+    /// exceeds the nearest distance found.
+    pub fn project(&self, p: &Vec3) -> Option<CenterlineProjection> {
+        let nb = self.centerline.branches.len();
+        if self.axial.len() != nb {
+            return self.centerline.project(p);
+        }
+        let mut best: Option<CenterlineProjection> = None;
+        for (b, br) in self.centerline.branches.iter().enumerate() {
+            if best.is_some_and(|bp| self.axial[b].lower_bound(p) > bp.distance) {
+                continue;
+            }
+            // The branch's first nearest segment, then the first nearest branch.
+            let mut mine: Option<(CenterlineProjection, usize)> = None;
+            self.axial[b].search(p, |i| {
+                let c = project_on_segment(br, b, i, p);
+                if mine.is_none_or(|(m, k)| {
+                    c.distance < m.distance || (c.distance == m.distance && i < k)
+                }) {
+                    mine = Some((c, i));
+                }
+                mine.map_or(Real::INFINITY, |(m, _)| m.distance * m.distance)
+            });
+            if let Some((c, _)) = mine
+                && best.is_none_or(|bp| c.distance < bp.distance)
+            {
+                best = Some(c);
+            }
+        }
+        best
     }
 
     /// For the straight path from `p` to `q` \[m\]: the larger distance of its two ends to
@@ -193,78 +310,73 @@ impl ObstacleWall {
         (dp.max(dq), uq, r)
     }
 
-    /// `Some(Inside)` when the listed segments put `p` inside, `None` otherwise.
-    fn check_listed(
+    /// [`ObstacleWall::check`] over every segment (the definition).
+    pub fn check_full(&self, p: &Vec3, a: Real) -> LumenCheck {
+        self.check_full_segment(p, a, |b| branch_distance(&self.centerline.branches[b], p))
+            .0
+    }
+
+    /// The check in ascending branch order, with `dist(b)` the nearest point of branch b.
+    pub(super) fn check_full_segment(
         &self,
-        list: &[SegmentRef],
         p: &Vec3,
         a: Real,
-    ) -> Option<(LumenCheck, SegmentRef)> {
-        let mut best_clear = Real::NEG_INFINITY;
-        let mut best_seg = SegmentRef { branch: 0, seg: 0 };
-        let mut i = 0;
-        while i < list.len() {
-            let b = list[i].branch;
-            let mut j = i + 1;
-            while j < list.len() && list[j].branch == b {
-                j += 1;
-            }
-            let br = &self.centerline.branches[b as usize];
-            let d = branch_distance_over(br, p, list[i..j].iter().map(|s| s.seg as usize));
-            i = j;
-            let open_end = d.beyond > 0.0
-                && if d.at_start {
-                    br.parent.is_none()
-                } else {
-                    br.children.is_empty()
-                };
-            if open_end {
-                continue;
-            }
-            let clear = d.radius * self.inscribed - d.full.max(d.radial) - a;
-            if clear > best_clear {
-                best_clear = clear;
-                best_seg = SegmentRef {
-                    branch: b,
-                    seg: d.seg as u32,
-                };
-            }
-        }
-        (best_clear >= 0.0).then_some((LumenCheck::Inside(best_clear), best_seg))
-    }
-
-    /// [`ObstacleWall::check`] over every segment.
-    pub fn check_full(&self, p: &Vec3, a: Real) -> LumenCheck {
-        self.check_full_segment(p, a).0
-    }
-
-    fn check_full_segment(&self, p: &Vec3, a: Real) -> (LumenCheck, Option<SegmentRef>) {
+        dist: impl Fn(usize) -> BranchDistance,
+    ) -> (LumenCheck, Option<SegmentRef>) {
         let mut best_clear = Real::NEG_INFINITY;
         let mut best = None;
         let mut exited = false;
         for (b, br) in self.centerline.branches.iter().enumerate() {
-            let d = branch_distance(br, p);
-            let open_end = d.beyond > 0.0
-                && if d.at_start {
-                    br.parent.is_none()
-                } else {
-                    br.children.is_empty()
-                };
-            let r_in = d.radius * self.inscribed;
-            if open_end {
-                if d.radial < r_in {
-                    exited = true;
-                }
+            let d = dist(b);
+            let Some(clear) = self.clearance_of(br, &d, a, &mut exited) else {
                 continue;
-            }
-            // Past a junction end the lumen continues into the neighbour: the full distance
-            // (a spherical cap) is the conservative measure there.
-            let clear = r_in - d.full.max(d.radial) - a;
+            };
             if clear > best_clear {
                 best_clear = clear;
-                best = Some((b, r_in, d.seg));
+                best = Some((b, d.radius * self.inscribed, d.seg));
             }
         }
+        self.conclude(p, best_clear, best, exited)
+    }
+
+    /// A branch's clearance at its nearest point `d` for a body of radius `a` \[m\], or
+    /// `None` past an open end (then `exited` is set if the point is within the end's
+    /// cross-section).
+    #[inline]
+    fn clearance_of(
+        &self,
+        br: &Branch,
+        d: &BranchDistance,
+        a: Real,
+        exited: &mut bool,
+    ) -> Option<Real> {
+        let open_end = d.beyond > 0.0
+            && if d.at_start {
+                br.parent.is_none()
+            } else {
+                br.children.is_empty()
+            };
+        let r_in = d.radius * self.inscribed;
+        if open_end {
+            if d.radial < r_in {
+                *exited = true;
+            }
+            return None;
+        }
+        // Past a junction end the lumen continues into the neighbour: the full distance
+        // (a spherical cap) is the conservative measure there.
+        Some(r_in - d.full.max(d.radial) - a)
+    }
+
+    /// The verdict from the largest clearance, its branch (index, inscribed radius, nearest
+    /// segment) and whether an open end holds the point.
+    fn conclude(
+        &self,
+        p: &Vec3,
+        best_clear: Real,
+        best: Option<(usize, Real, usize)>,
+        exited: bool,
+    ) -> (LumenCheck, Option<SegmentRef>) {
         if best_clear >= 0.0 {
             let seg = best.map(|(b, _, k)| SegmentRef {
                 branch: b as u32,

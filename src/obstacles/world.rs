@@ -226,7 +226,7 @@ impl ObstacleWorld {
         let a = m.geometry.bounding_radius();
         let mut p = Vec3::zeros();
         for _ in 0..32 {
-            let (b, s) = match (m.half_window, m.wall.centerline.project(robot)) {
+            let (b, s) = match (m.half_window, m.wall.project(robot)) {
                 (Some(hw), Some(pr)) => {
                     let off = self.rng.random_range(-hw..hw);
                     m.wall.walk(pr.branch, pr.s, off, a, &mut self.rng)
@@ -261,7 +261,7 @@ impl ObstacleWorld {
         let a = m.geometry.bounding_radius();
         // Spread re-entries over a few body sizes so they do not stack.
         let jitter = self.rng.random_range(0.0..8.0) * a;
-        let (b, s) = match (m.half_window, m.wall.centerline.project(robot)) {
+        let (b, s) = match (m.half_window, m.wall.project(robot)) {
             (Some(hw), Some(pr)) => {
                 let d = if upstream { -hw + jitter } else { hw - jitter };
                 m.wall.walk(pr.branch, pr.s, d, a, &mut self.rng)
@@ -451,7 +451,6 @@ impl ObstacleWorld {
         let a = m.geometry.bounding_radius();
         let tangent = m
             .wall
-            .centerline
             .project(robot)
             .map(|p| p.tangent)
             .unwrap_or_else(Vec3::x);

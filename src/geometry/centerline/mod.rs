@@ -1,6 +1,7 @@
 //! Centerlines: the graph and its fast projection, our file format, VMTK centerlines, and
 //! extraction from a mesh.
 
+mod axial;
 mod extract;
 mod format;
 mod graph;
@@ -8,10 +9,12 @@ mod index;
 mod merge;
 mod vmtk;
 
+pub use axial::AxialChunks;
 pub use extract::{LoopFrame, WallDistance, boundary_loops, extract_centerline, openings};
 pub use format::{
     FORMAT_TAG, centerline_to_json, parse_centerline_json, read_centerline_json, unit_scale,
 };
+pub(crate) use graph::project_on_segment;
 pub use graph::{Branch, CenterlineGraph, CenterlineProjection};
 pub use index::CenterlineIndex;
 pub use merge::{RadiusPath, distance_to_polyline, graph_from_paths};

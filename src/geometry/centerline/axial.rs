@@ -1,0 +1,377 @@
+//! `AxialChunks`: exact nearest-segment search on one polyline by certified lower bounds, a
+//! handful of segment tests per query whatever the polyline's length.
+//!
+//! The polyline is cut into chunks of consecutive segments that stay within ε of the straight
+//! line through the chunk's first point along its axis u, with the points' axial coordinates
+//! s_k = (P_k − O)·u strictly increasing. A point x of segment j (between P_j and P_{j+1}) is
+//! x = O + s u + w with s ∈ \[s_j, s_{j+1}\] and |w| ≤ ε (the distance to a line is convex, so
+//! its largest value on a segment is at an end). For a query p = O + s_p u + w_p, ρ = |w_p|:
+//!
+//! |p − x|² = (s_p − s)² + |w_p − w|² ≥ gap_j² + max(ρ − ε, 0)²,
+//!
+//! gap_j the distance from s_p to \[s_j, s_{j+1}\]. The search evaluates the segment whose
+//! interval holds s_p, then walks outwards on each side while the bound does not exceed the
+//! best distance found; gap_j only grows along each walk, so the first segment the bound
+//! excludes ends it. Other chunks are visited only when their own bound (gap to the chunk's
+//! interval) does not exceed the best. Bounds are reduced by a relative 1e-9 before they are
+//! compared, far above rounding, so a skipped segment's computed distance is strictly larger
+//! than the best: the caller's (distance, index)-lexicographic minimum over the evaluated
+//! segments is the full scan's first minimum, bit for bit.
+//!
+//! On a straight branch one chunk covers everything and a query evaluates one or two
+//! segments; a curved branch gets chunks of a few segments (ε = 1 % of the smallest radius).
+
+use crate::math::{Real, Vec3};
+
+/// Largest chunk, in segments (bounds the greedy build's quadratic check).
+const MAX_CHUNK: usize = 256;
+/// Relative safety margin on every bound \[-\].
+const REL: Real = 1e-9;
+
+/// One chunk: segments `first..last` (points `first..=last`).
+#[derive(Clone, Debug, PartialEq)]
+struct Chunk {
+    /// First point \[m\].
+    origin: Vec3,
+    /// Unit axis.
+    axis: Vec3,
+    /// Deviation bound ε \[m\] (with margin).
+    eps: Real,
+    /// Absolute rounding allowance of the chunk's bounds \[m\].
+    tol: Real,
+    first: usize,
+    last: usize,
+}
+
+/// The chunks of one polyline and the axial coordinate of each point in its chunk.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AxialChunks {
+    chunks: Vec<Chunk>,
+    /// `s[k]` for chunk c and point k lives at `s_at[c] + (k − first)`.
+    s: Vec<Real>,
+    s_at: Vec<usize>,
+}
+
+/// Axis, axial coordinates and deviation of points `a..=b` about the line P_a → P_b, or
+/// `None` if the coordinates are not strictly increasing.
+fn fit(points: &[Vec3], a: usize, b: usize) -> Option<(Vec3, Real)> {
+    let d = points[b] - points[a];
+    let len = d.norm();
+    if !(len > 0.0 && len.is_finite()) {
+        return None;
+    }
+    let u = d / len;
+    let mut prev = Real::NEG_INFINITY;
+    let mut dev: Real = 0.0;
+    for q in &points[a..=b] {
+        let r = q - points[a];
+        let s = r.dot(&u);
+        if s <= prev {
+            return None;
+        }
+        prev = s;
+        dev = dev.max((r - u * s).norm());
+    }
+    Some((u, dev))
+}
+
+impl AxialChunks {
+    /// The chunks of `points` (at least two, no repeated consecutive point) with deviation at
+    /// most `eps_max` \[m\] (a chunk of one segment has none).
+    pub fn new(points: &[Vec3], eps_max: Real) -> Self {
+        let mut out = Self {
+            chunks: Vec::new(),
+            s: Vec::new(),
+            s_at: Vec::new(),
+        };
+        let n = points.len();
+        if n < 2 {
+            return out;
+        }
+        let mut a = 0;
+        while a + 1 < n {
+            let mut b = a + 1;
+            let (mut u, mut dev) = fit(points, a, b).unwrap_or((Vec3::x(), 0.0));
+            while b + 1 < n && b + 1 - a <= MAX_CHUNK {
+                match fit(points, a, b + 1) {
+                    Some((u2, d2)) if d2 <= eps_max => {
+                        b += 1;
+                        u = u2;
+                        dev = d2;
+                    }
+                    _ => break,
+                }
+            }
+            let origin = points[a];
+            out.s_at.push(out.s.len());
+            let mut extent: Real = 0.0;
+            for q in &points[a..=b] {
+                let s = (q - origin).dot(&u);
+                out.s.push(s);
+                extent = extent.max((q - origin).norm());
+            }
+            out.chunks.push(Chunk {
+                origin,
+                axis: u,
+                eps: dev * (1.0 + 1e-6) + REL * extent,
+                tol: REL * extent + 1e-300,
+                first: a,
+                last: b,
+            });
+            a = b;
+        }
+        out
+    }
+
+    /// Number of chunks.
+    pub fn len(&self) -> usize {
+        self.chunks.len()
+    }
+
+    /// Whether there is no chunk (fewer than two points).
+    pub fn is_empty(&self) -> bool {
+        self.chunks.is_empty()
+    }
+
+    /// Axial coordinate of `p` in chunk `c`, and the perpendicular distance reduced by ε,
+    /// floored at 0 \[m\].
+    #[inline]
+    fn frame(&self, c: usize, p: &Vec3) -> (Real, Real) {
+        let ch = &self.chunks[c];
+        let r = p - ch.origin;
+        let s = r.dot(&ch.axis);
+        let rho = (r - ch.axis * s).norm();
+        (s, (rho - ch.eps).max(0.0))
+    }
+
+    /// Whether the bound √(gap² + r²), made safe for rounding, exceeds √`best2`.
+    #[inline]
+    fn excludes(tol: Real, gap: Real, r: Real, best2: Real) -> bool {
+        let lb = (gap * gap + r * r).sqrt();
+        let safe = lb - REL * lb - tol;
+        safe > 0.0 && safe * safe > best2
+    }
+
+    /// A certified lower bound on the distance from `p` to the whole polyline \[m\].
+    #[inline]
+    pub fn lower_bound(&self, p: &Vec3) -> Real {
+        let mut lb = Real::INFINITY;
+        for c in 0..self.chunks.len() {
+            lb = lb.min(self.chunk_bound(c, p));
+        }
+        lb
+    }
+
+    #[inline]
+    fn chunk_bound(&self, c: usize, p: &Vec3) -> Real {
+        let ch = &self.chunks[c];
+        let (s, r) = self.frame(c, p);
+        let at = self.s_at[c];
+        let (lo, hi) = (self.s[at], self.s[at + ch.last - ch.first]);
+        let gap = (lo - s).max(s - hi).max(0.0);
+        let lb = (gap * gap + r * r).sqrt();
+        (lb - REL * lb - ch.tol).max(0.0)
+    }
+
+    /// Calls `eval(j)` for every segment j that may be the nearest to `p` (at least one),
+    /// in an order of its own; `eval` updates the caller's best and returns its squared
+    /// distance \[m²\] (+inf before any). Every segment not evaluated is strictly farther
+    /// than the final best, so a (distance, index)-lexicographic minimum kept by `eval` is
+    /// the full scan's first minimum.
+    #[inline]
+    pub fn search(&self, p: &Vec3, mut eval: impl FnMut(usize) -> Real) {
+        let n = self.chunks.len();
+        if n == 0 {
+            return;
+        }
+        // The chunk with the smallest bound first: its best prunes the others.
+        let mut start = 0;
+        if n > 1 {
+            let mut lb = Real::INFINITY;
+            for c in 0..n {
+                let b = self.chunk_bound(c, p);
+                if b < lb {
+                    lb = b;
+                    start = c;
+                }
+            }
+        }
+        let mut best2 = self.scan(start, p, Real::INFINITY, &mut eval);
+        for c in 0..n {
+            if c == start {
+                continue;
+            }
+            let b = self.chunk_bound(c, p);
+            if b > 0.0 && b * b > best2 {
+                continue;
+            }
+            best2 = self.scan(c, p, best2, &mut eval);
+        }
+    }
+
+    /// The walk through chunk `c` (module docs); returns the best squared distance.
+    #[inline]
+    fn scan(
+        &self,
+        c: usize,
+        p: &Vec3,
+        mut best2: Real,
+        eval: &mut impl FnMut(usize) -> Real,
+    ) -> Real {
+        let ch = &self.chunks[c];
+        let (s_p, r) = self.frame(c, p);
+        let at = self.s_at[c];
+        let segs = ch.last - ch.first;
+        let s = &self.s[at..=at + segs];
+        // The segment whose interval holds s_p (the first or last one beyond the ends).
+        let k = s[1..segs].partition_point(|&x| x <= s_p);
+        if !(s_p.is_finite() && r.is_finite()) {
+            // A non-finite query: evaluate everything, the caller's comparisons decide.
+            for j in 0..segs {
+                best2 = eval(ch.first + j);
+            }
+            return best2;
+        }
+        if !Self::excludes(ch.tol, (s[0] - s_p).max(s_p - s[segs]).max(0.0), r, best2) {
+            best2 = eval(ch.first + k);
+        } else {
+            return best2;
+        }
+        for j in k + 1..segs {
+            if Self::excludes(ch.tol, s[j] - s_p, r, best2) {
+                break;
+            }
+            best2 = eval(ch.first + j);
+        }
+        for j in (0..k).rev() {
+            if Self::excludes(ch.tol, s_p - s[j + 1], r, best2) {
+                break;
+            }
+            best2 = eval(ch.first + j);
+        }
+        best2
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+
+    /// First minimum of |p − seg_j| over all segments (the definition).
+    fn full(points: &[Vec3], p: &Vec3) -> (Real, usize) {
+        let mut best = (Real::INFINITY, 0);
+        for j in 0..points.len() - 1 {
+            let d = seg_d2(points, j, p);
+            if d < best.0 {
+                best = (d, j);
+            }
+        }
+        best
+    }
+
+    fn seg_d2(points: &[Vec3], j: usize, p: &Vec3) -> Real {
+        let a = points[j];
+        let d = points[j + 1] - a;
+        let u = ((p - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+        (p - (a + d * u)).norm_squared()
+    }
+
+    fn searched(ax: &AxialChunks, points: &[Vec3], p: &Vec3) -> ((Real, usize), usize) {
+        let mut best = (Real::INFINITY, usize::MAX);
+        let mut evals = 0;
+        ax.search(p, |j| {
+            evals += 1;
+            let d = seg_d2(points, j, p);
+            if d < best.0 || (d == best.0 && j < best.1) {
+                best = (d, j);
+            }
+            best.0
+        });
+        (best, evals)
+    }
+
+    /// Straight, wavy, helical and a U-turn polylines: the search equals the full scan at
+    /// random points in and around them, and a straight line needs few evaluations.
+    #[test]
+    fn search_equals_the_full_scan() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let shapes: Vec<(Vec<Vec3>, Real)> = vec![
+            (
+                (0..48)
+                    .map(|i| Vec3::new(2.5e-4 * i as Real, 0.0, 1.5e-3))
+                    .collect(),
+                1.5e-3,
+            ),
+            (
+                (0..200)
+                    .map(|i| {
+                        let s = i as Real * 1e-3;
+                        Vec3::new(s, 2e-3 * (s * 40.0).sin(), 1e-3 * (s * 25.0).cos())
+                    })
+                    .collect(),
+                1e-3,
+            ),
+            (
+                (0..150)
+                    .map(|i| {
+                        let a = i as Real * 0.1;
+                        Vec3::new(5e-3 * a.cos(), 5e-3 * a.sin(), 1e-3 * a)
+                    })
+                    .collect(),
+                1e-3,
+            ),
+            (
+                // Out along x, a half circle, back: far parts of the branch come close.
+                (0..60)
+                    .map(|i| Vec3::new(2e-4 * i as Real, 0.0, 0.0))
+                    .chain((1..30).map(|i| {
+                        let a = std::f64::consts::PI * i as Real / 30.0;
+                        Vec3::new(0.0118 + 1e-3 * a.sin(), 1e-3 - 1e-3 * a.cos(), 0.0)
+                    }))
+                    .chain((0..60).map(|i| Vec3::new(0.0118 - 2e-4 * i as Real, 2e-3, 0.0)))
+                    .collect(),
+                5e-4,
+            ),
+        ];
+        for (k, (pts, r)) in shapes.iter().enumerate() {
+            let ax = AxialChunks::new(pts, 0.01 * r);
+            let lo = pts
+                .iter()
+                .fold(Vec3::repeat(Real::INFINITY), |a, p| a.inf(p));
+            let hi = pts
+                .iter()
+                .fold(Vec3::repeat(-Real::INFINITY), |a, p| a.sup(p));
+            let mut evals = 0;
+            let n = 5000;
+            for t in 0..n {
+                let p = if t % 2 == 0 {
+                    // Near the line: a vertex plus a ball of 1.2 r.
+                    let v = pts[rng.random_range(0..pts.len())];
+                    v + Vec3::new(
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                    ) * (1.2 * r)
+                } else {
+                    let f = Vec3::new(rng.random(), rng.random(), rng.random());
+                    lo - Vec3::repeat(3.0 * r) + (hi - lo + Vec3::repeat(6.0 * r)).component_mul(&f)
+                };
+                let (got, e) = searched(&ax, pts, &p);
+                evals += e;
+                assert_eq!(got, full(pts, &p), "shape {k} at {p:?}");
+                assert!(ax.lower_bound(&p) <= got.0.sqrt(), "shape {k}");
+            }
+            // Exactly on vertices (ties between neighbours).
+            for v in pts {
+                assert_eq!(searched(&ax, pts, v).0, full(pts, v));
+            }
+            if k == 0 {
+                assert_eq!(ax.len(), 1);
+                assert!(evals < 3 * n, "{evals}");
+            }
+        }
+    }
+}
