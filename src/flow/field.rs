@@ -25,6 +25,13 @@ pub trait FlowField {
     /// Fluid velocity u(p, t) \[m/s\] at point `p` \[m\] and time `t` \[s\].
     fn velocity(&self, p: &Vec3, t: f64) -> Vec3;
 
+    /// The velocities at `points` at one time `t` into `out` (cleared first): the same
+    /// values as [`FlowField::velocity`] at each point, the per-time work shared.
+    fn velocities(&self, points: &[Vec3], t: f64, out: &mut Vec<Vec3>) {
+        out.clear();
+        out.extend(points.iter().map(|p| self.velocity(p, t)));
+    }
+
     /// Local fluid speed |u| \[m/s\] (the dataset's `v_fluid`).
     fn speed(&self, p: &Vec3, t: f64) -> f64 {
         self.velocity(p, t).norm()
@@ -253,7 +260,7 @@ impl Network {
     /// nearest distance found so far plus `blend` × its largest radius (with a relative 1e-9
     /// margin): then d − d_min > blend · R(s) at any of its points, the smoothstep argument is
     /// negative, and it is not the nearest either.
-    #[inline]
+    #[inline(always)]
     fn nearest(&self, p: &Vec3) -> ([BranchHit; MAX_BLEND], usize) {
         let nb = self.branches.len();
         if nb > MAX_BLEND {
@@ -370,19 +377,47 @@ impl FlowField for Flow {
                 direction,
                 ..
             } => direction * waveform.mean_speed(t),
+            Flow::Network(n) => n.velocity_with(p, n.inlet_speed(t), t),
+        }
+    }
+
+    fn velocities(&self, points: &[Vec3], t: f64, out: &mut Vec<Vec3>) {
+        out.clear();
+        match self {
+            Flow::Uniform { .. } => {
+                let u = self.velocity(&Vec3::zeros(), t);
+                out.resize(points.len(), u);
+            }
             Flow::Network(n) => {
-                let w = if n.profile.needs_waveform() {
-                    n.waveform.mean_speed(t)
-                } else {
-                    0.0
-                };
-                if let [only] = n.branches.as_slice() {
-                    return n.branch_velocity(&only.project(p, 0), w, t);
-                }
-                let (hits, count) = n.nearest(p);
-                n.blended(&hits[..count], |h| n.branch_velocity(h, w, t))
+                let w = n.inlet_speed(t);
+                out.extend(points.iter().map(|p| n.velocity_with(p, w, t)));
             }
         }
+    }
+}
+
+impl Network {
+    /// w(t) \[m/s\] when the profile needs it (0 otherwise: the profile ignores it).
+    #[inline]
+    fn inlet_speed(&self, t: f64) -> f64 {
+        if self.profile.needs_waveform() {
+            self.waveform.mean_speed(t)
+        } else {
+            0.0
+        }
+    }
+
+    /// The velocity at `p` \[m/s\] given the inlet speed `w` = [`Network::inlet_speed`]`(t)`.
+    #[inline]
+    fn velocity_with(&self, p: &Vec3, w: f64, t: f64) -> Vec3 {
+        if let [only] = self.branches.as_slice() {
+            return self.branch_velocity(&only.project(p, 0), w, t);
+        }
+        let (hits, count) = self.nearest(p);
+        if count == 1 {
+            return self.branch_velocity(&hits[0], w, t);
+        }
+        self.blended(&hits[..count], |h| self.branch_velocity(h, w, t))
     }
 }
 

@@ -68,6 +68,10 @@ pub struct ObstacleWorld {
     sweep: Vec<(Real, Real)>,
     /// Scratch: centre \[m\] and radius \[m\] of each body's swept ball.
     swept: Vec<(Vec3, Real)>,
+    /// Scratch: the bodies' centres \[m\] and the flow velocity there \[m/s\], evaluated
+    /// together (per-time work of the field done once).
+    centres: Vec<Vec3>,
+    flow_u: Vec<Vec3>,
     /// Bodies sorted by the start of their swept extent (kept between steps: nearly sorted).
     order: Vec<u32>,
     near: NearCache,
@@ -134,6 +138,8 @@ impl ObstacleWorld {
             proven: Vec::new(),
             sweep: Vec::new(),
             swept: Vec::new(),
+            centres: Vec::new(),
+            flow_u: Vec::new(),
             order: Vec::new(),
             near: NearCache::default(),
             t_states: 0.0,
@@ -300,10 +306,13 @@ impl ObstacleWorld {
         let decay = (-h / m.relaxation_time.max(MIN_VAL)).exp();
         let law = m.law;
         let drift = m.weight / m.drag;
-        for s in &mut self.states {
+        self.centres.clear();
+        self.centres.extend(self.states.iter().map(|s| s.position));
+        flow.velocities(&self.centres, t, &mut self.flow_u);
+        for (s, u) in self.states.iter_mut().zip(&self.flow_u) {
             let p = s.position;
             // Drag toward the flow, exact for constant u over h (stable for h ≫ τ).
-            let u_eff = flow.velocity(&p, t) + drift;
+            let u_eff = u + drift;
             let mut v_new = u_eff + (s.velocity - u_eff) * decay;
             // Robot contact, implicit in the indentation: d1 + (h K / γ) d1^{3/2} = d_pred.
             let r = p - robot_p;

@@ -39,6 +39,8 @@ struct Chunk {
     eps: Real,
     /// Absolute rounding allowance of the chunk's bounds \[m\].
     tol: Real,
+    /// Segments per unit of axial coordinate (a first guess of the segment holding s) \[1/m\].
+    density: Real,
     first: usize,
     last: usize,
 }
@@ -110,11 +112,13 @@ impl AxialChunks {
                 out.s.push(s);
                 extent = extent.max((q - origin).norm());
             }
+            let span = out.s[out.s.len() - 1] - out.s[out.s.len() - 1 - (b - a)];
             out.chunks.push(Chunk {
                 origin,
                 axis: u,
                 eps: dev * (1.0 + 1e-6) + REL * extent,
                 tol: REL * extent + 1e-300,
+                density: (b - a) as Real / span,
                 first: a,
                 last: b,
             });
@@ -223,14 +227,21 @@ impl AxialChunks {
         let at = self.s_at[c];
         let segs = ch.last - ch.first;
         let s = &self.s[at..=at + segs];
-        // The segment whose interval holds s_p (the first or last one beyond the ends).
-        let k = s[1..segs].partition_point(|&x| x <= s_p);
         if !(s_p.is_finite() && r.is_finite()) {
             // A non-finite query: evaluate everything, the caller's comparisons decide.
             for j in 0..segs {
                 best2 = eval(ch.first + j);
             }
             return best2;
+        }
+        // The segment whose interval holds s_p (the first or last one beyond the ends): the
+        // number of interior points at or below s_p, from a guess by uniform spacing.
+        let mut k = ((s_p - s[0]) * ch.density).clamp(0.0, (segs - 1) as Real) as usize;
+        while k > 0 && s[k] > s_p {
+            k -= 1;
+        }
+        while k + 1 < segs && s[k + 1] <= s_p {
+            k += 1;
         }
         if !Self::excludes(ch.tol, (s[0] - s_p).max(s_p - s[segs]).max(0.0), r, best2) {
             best2 = eval(ch.first + k);
