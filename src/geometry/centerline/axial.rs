@@ -13,8 +13,8 @@
 //! interval holds s_p, then walks outwards on each side while the bound does not exceed the
 //! best distance found; gap_j only grows along each walk, so the first segment the bound
 //! excludes ends it. Other chunks are visited only when their own bound (gap to the chunk's
-//! interval) does not exceed the best. Bounds are reduced by a relative 1e-9 before they are
-//! compared, far above rounding, so a skipped segment's computed distance is strictly larger
+//! interval) does not exceed the best. Bounds are compared with a relative margin of 1e-9
+//! (and an absolute 1e-9 of the chunk's size), far above rounding, so a skipped segment's computed distance is strictly larger
 //! than the best: the caller's (distance, index)-lexicographic minimum over the evaluated
 //! segments is the full scan's first minimum, bit for bit.
 //!
@@ -148,12 +148,13 @@ impl AxialChunks {
         (s, (rho - ch.eps).max(0.0))
     }
 
-    /// Whether the bound √(gap² + r²), made safe for rounding, exceeds √`best2`.
+    /// The squared threshold the bound √(gap² + r²) must exceed to exclude a segment when the
+    /// best squared distance is `best2`: ((√best2 + tol) / (1 − 1e-9))², rounded up by a
+    /// further relative 1e-9 (far above the rounding of these few operations).
     #[inline]
-    fn excludes(tol: Real, gap: Real, r: Real, best2: Real) -> bool {
-        let lb = (gap * gap + r * r).sqrt();
-        let safe = lb - REL * lb - tol;
-        safe > 0.0 && safe * safe > best2
+    fn threshold(tol: Real, best2: Real) -> Real {
+        let t = (best2.sqrt() + tol) / (1.0 - REL);
+        t * t * (1.0 + REL)
     }
 
     /// A certified lower bound on the distance from `p` to the whole polyline \[m\].
@@ -234,6 +235,12 @@ impl AxialChunks {
             }
             return best2;
         }
+        let r2 = r * r;
+        let mut limit = Self::threshold(ch.tol, best2);
+        let gap = (s[0] - s_p).max(s_p - s[segs]).max(0.0);
+        if gap * gap + r2 > limit {
+            return best2;
+        }
         // The segment whose interval holds s_p (the first or last one beyond the ends): the
         // number of interior points at or below s_p, from a guess by uniform spacing.
         let mut k = ((s_p - s[0]) * ch.density).clamp(0.0, (segs - 1) as Real) as usize;
@@ -243,22 +250,23 @@ impl AxialChunks {
         while k + 1 < segs && s[k + 1] <= s_p {
             k += 1;
         }
-        if !Self::excludes(ch.tol, (s[0] - s_p).max(s_p - s[segs]).max(0.0), r, best2) {
-            best2 = eval(ch.first + k);
-        } else {
-            return best2;
-        }
+        best2 = eval(ch.first + k);
+        limit = Self::threshold(ch.tol, best2);
         for j in k + 1..segs {
-            if Self::excludes(ch.tol, s[j] - s_p, r, best2) {
+            let gap = s[j] - s_p;
+            if gap * gap + r2 > limit {
                 break;
             }
             best2 = eval(ch.first + j);
+            limit = Self::threshold(ch.tol, best2);
         }
         for j in (0..k).rev() {
-            if Self::excludes(ch.tol, s_p - s[j + 1], r, best2) {
+            let gap = s_p - s[j + 1];
+            if gap * gap + r2 > limit {
                 break;
             }
             best2 = eval(ch.first + j);
+            limit = Self::threshold(ch.tol, best2);
         }
         best2
     }
