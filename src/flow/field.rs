@@ -260,11 +260,21 @@ impl Network {
     /// nearest distance found so far plus `blend` × its largest radius (with a relative 1e-9
     /// margin): then d − d_min > blend · R(s) at any of its points, the smoothstep argument is
     /// negative, and it is not the nearest either.
-    #[inline(always)]
+    #[inline]
     fn nearest(&self, p: &Vec3) -> ([BranchHit; MAX_BLEND], usize) {
+        let mut hits = [BranchHit::default(); MAX_BLEND];
+        let count = self.nearest_into(p, &mut hits);
+        (hits, count)
+    }
+
+    /// [`Network::nearest`] into `hits`, returning the count.
+    #[inline(always)]
+    fn nearest_into(&self, p: &Vec3, hits: &mut [BranchHit; MAX_BLEND]) -> usize {
         let nb = self.branches.len();
         if nb > MAX_BLEND {
-            return self.nearest_all(p);
+            let (all, count) = self.nearest_all(p);
+            *hits = all;
+            return count;
         }
         let mut lbs = [0.0; MAX_BLEND];
         let mut first = 0;
@@ -274,7 +284,6 @@ impl Network {
                 first = b;
             }
         }
-        let mut hits = [BranchHit::default(); MAX_BLEND];
         hits[0] = self.branches[first].project(p, first);
         let mut count = 1;
         let mut d_min = hits[0].distance;
@@ -305,7 +314,7 @@ impl Network {
             }
             hits[i] = cur;
         }
-        (hits, count)
+        count
     }
 
     /// The nearest [`MAX_BLEND`] branches to `p` over every branch, closest first.
@@ -413,7 +422,8 @@ impl Network {
         if let [only] = self.branches.as_slice() {
             return self.branch_velocity(&only.project(p, 0), w, t);
         }
-        let (hits, count) = self.nearest(p);
+        let mut hits = [BranchHit::default(); MAX_BLEND];
+        let count = self.nearest_into(p, &mut hits);
         if count == 1 {
             return self.branch_velocity(&hits[0], w, t);
         }

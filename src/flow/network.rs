@@ -53,7 +53,7 @@ impl FlowBranch {
     /// Closest point of this branch to `p`: the first nearest segment by index, as a scan of
     /// every segment would find it (bit for bit), testing only the segments the chunk bounds
     /// cannot exclude.
-    #[inline]
+    #[inline(always)]
     pub fn project(&self, p: &Vec3, branch: usize) -> BranchHit {
         let mut best = (f64::INFINITY, 0usize, 0.0);
         self.axial.search(p, |i| {
@@ -98,7 +98,7 @@ impl FlowBranch {
     }
 
     /// The hit of segment `i` at foot parameter `x` \[m\], `d2` \[m²\] away.
-    #[inline]
+    #[inline(always)]
     fn hit(&self, p: &Vec3, branch: usize, best: (f64, usize, f64)) -> BranchHit {
         let (d2, i, x) = best;
         let u = x / self.lens[i].max(MIN_VAL);

@@ -183,7 +183,7 @@ impl AxialChunks {
     /// distance \[m²\] (+inf before any). Every segment not evaluated is strictly farther
     /// than the final best, so a (distance, index)-lexicographic minimum kept by `eval` is
     /// the full scan's first minimum.
-    #[inline]
+    #[inline(always)]
     pub fn search(&self, p: &Vec3, mut eval: impl FnMut(usize) -> Real) {
         let n = self.chunks.len();
         if n == 0 {
@@ -215,7 +215,7 @@ impl AxialChunks {
     }
 
     /// The walk through chunk `c` (module docs); returns the best squared distance.
-    #[inline]
+    #[inline(always)]
     fn scan(
         &self,
         c: usize,
