@@ -252,8 +252,8 @@ impl AxialChunks {
         }
         best2 = eval(ch.first + k);
         limit = Self::threshold(ch.tol, best2);
-        for j in k + 1..segs {
-            let gap = s[j] - s_p;
+        for (j, &s_j) in s.iter().enumerate().take(segs).skip(k + 1) {
+            let gap = s_j - s_p;
             if gap * gap + r2 > limit {
                 break;
             }
