@@ -45,10 +45,28 @@ struct Chunk {
     last: usize,
 }
 
+/// A run of consecutive chunks (`lo..hi`) and a sphere enclosing their points, so that a long
+/// curved polyline with many chunks is searched in about √(chunks) bound tests.
+#[derive(Clone, Debug, PartialEq)]
+struct Group {
+    centre: Vec3,
+    /// Enclosing radius \[m\] (with margin).
+    radius: Real,
+    /// Rounding allowance \[m\].
+    tol: Real,
+    lo: usize,
+    hi: usize,
+}
+
+/// Chunks beyond which they are grouped \[-\].
+const GROUP_ABOVE: usize = 8;
+
 /// The chunks of one polyline and the axial coordinate of each point in its chunk.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AxialChunks {
     chunks: Vec<Chunk>,
+    /// Runs of chunks with enclosing spheres (empty with at most [`GROUP_ABOVE`] chunks).
+    groups: Vec<Group>,
     /// `s[k]` for chunk c and point k lives at `s_at[c] + (k − first)`.
     s: Vec<Real>,
     s_at: Vec<usize>,
@@ -83,6 +101,7 @@ impl AxialChunks {
     pub fn new(points: &[Vec3], eps_max: Real) -> Self {
         let mut out = Self {
             chunks: Vec::new(),
+            groups: Vec::new(),
             s: Vec::new(),
             s_at: Vec::new(),
         };
@@ -124,7 +143,32 @@ impl AxialChunks {
             });
             a = b;
         }
+        let nc = out.chunks.len();
+        if nc > GROUP_ABOVE {
+            let g = ((nc as Real).sqrt().ceil() as usize).max(2);
+            for lo in (0..nc).step_by(g) {
+                let hi = (lo + g).min(nc);
+                let pts = &points[out.chunks[lo].first..=out.chunks[hi - 1].last];
+                let centre = pts.iter().sum::<Vec3>() / pts.len() as Real;
+                let radius = pts.iter().map(|q| (q - centre).norm()).fold(0.0, Real::max);
+                out.groups.push(Group {
+                    centre,
+                    radius: radius * (1.0 + 1e-9),
+                    tol: REL * (radius + centre.norm()) + 1e-300,
+                    lo,
+                    hi,
+                });
+            }
+        }
         out
+    }
+
+    /// The safe lower bound on the distance from `p` to group `g`'s points' hull \[m\].
+    #[inline]
+    fn group_bound(&self, g: usize, p: &Vec3) -> Real {
+        let gr = &self.groups[g];
+        let lb = (p - gr.centre).norm() - gr.radius;
+        (lb - REL * lb.abs() - gr.tol).max(0.0)
     }
 
     /// Number of chunks.
@@ -161,8 +205,19 @@ impl AxialChunks {
     #[inline]
     pub fn lower_bound(&self, p: &Vec3) -> Real {
         let mut lb = Real::INFINITY;
-        for c in 0..self.chunks.len() {
-            lb = lb.min(self.chunk_bound(c, p));
+        if self.groups.is_empty() {
+            for c in 0..self.chunks.len() {
+                lb = lb.min(self.chunk_bound(c, p));
+            }
+            return lb;
+        }
+        for g in 0..self.groups.len() {
+            // A group whose sphere is no nearer than the bound so far cannot lower it.
+            if self.group_bound(g, p) < lb {
+                for c in self.groups[g].lo..self.groups[g].hi {
+                    lb = lb.min(self.chunk_bound(c, p));
+                }
+            }
         }
         lb
     }
@@ -189,6 +244,9 @@ impl AxialChunks {
         if n == 0 {
             return;
         }
+        if !self.groups.is_empty() {
+            return self.search_grouped(p, eval);
+        }
         // The chunk with the smallest bound first: its best prunes the others.
         let mut start = 0;
         if n > 1 {
@@ -211,6 +269,46 @@ impl AxialChunks {
                 continue;
             }
             best2 = self.scan(c, p, best2, &mut eval);
+        }
+    }
+
+    /// [`AxialChunks::search`] with groups: the nearest-looking chunk of the nearest-looking
+    /// group first, then every group and chunk whose bound does not exclude it.
+    fn search_grouped(&self, p: &Vec3, mut eval: impl FnMut(usize) -> Real) {
+        let mut g0 = 0;
+        let mut lb = Real::INFINITY;
+        for g in 0..self.groups.len() {
+            let b = self.group_bound(g, p);
+            if b < lb {
+                lb = b;
+                g0 = g;
+            }
+        }
+        let mut start = self.groups[g0].lo;
+        let mut lb = Real::INFINITY;
+        for c in self.groups[g0].lo..self.groups[g0].hi {
+            let b = self.chunk_bound(c, p);
+            if b < lb {
+                lb = b;
+                start = c;
+            }
+        }
+        let mut best2 = self.scan(start, p, Real::INFINITY, &mut eval);
+        for g in 0..self.groups.len() {
+            let b = self.group_bound(g, p);
+            if b > 0.0 && b * b > best2 {
+                continue;
+            }
+            for c in self.groups[g].lo..self.groups[g].hi {
+                if c == start {
+                    continue;
+                }
+                let b = self.chunk_bound(c, p);
+                if b > 0.0 && b * b > best2 {
+                    continue;
+                }
+                best2 = self.scan(c, p, best2, &mut eval);
+            }
         }
     }
 
@@ -343,6 +441,16 @@ mod tests {
                 1e-3,
             ),
             (
+                // A long gently curved vessel: many chunks, grouped.
+                (0..3000)
+                    .map(|i| {
+                        let a = i as Real * 2e-3;
+                        Vec3::new(0.03 * a.cos(), 0.03 * a.sin(), 2e-3 * (3.0 * a).sin())
+                    })
+                    .collect(),
+                1e-3,
+            ),
+            (
                 // Out along x, a half circle, back: far parts of the branch come close.
                 (0..60)
                     .map(|i| Vec3::new(2e-4 * i as Real, 0.0, 0.0))
@@ -390,6 +498,9 @@ mod tests {
             if k == 0 {
                 assert_eq!(ax.len(), 1);
                 assert!(evals < 3 * n, "{evals}");
+            }
+            if k == 3 {
+                assert!(!ax.groups.is_empty());
             }
         }
     }
