@@ -86,6 +86,15 @@ mod tests {
                 let got = wall.check_segment(&p, a);
                 assert_eq!(got, full(&p, a), "at {p:?}");
                 assert_eq!(got.0, wall.check_full(&p, a));
+                // The projection back uses the scan of the branch's segments.
+                if let LumenCheck::Outside {
+                    branch, axis_point, ..
+                } = got.0
+                {
+                    let br = &wall.centerline.branches[branch];
+                    let scan = crate::obstacles::wall::nearest_on_branch(br, &p);
+                    assert_eq!(axis_point, scan.0, "at {p:?}");
+                }
                 inside += matches!(got.0, LumenCheck::Inside(_)) as usize;
             }
             // Both classes are exercised.

@@ -387,9 +387,14 @@ impl ObstacleWall {
         if exited {
             return (LumenCheck::Exited, None);
         }
-        let (b, r_in, _) = best.unwrap_or((0, 0.0, 0));
+        let (b, r_in, seg) = best.unwrap_or((0, 0.0, 0));
         let br = &self.centerline.branches[b];
-        let (axis_point, tangent) = nearest_on_branch(br, p);
+        // The branch's first nearest segment is `seg` (the same formulas as
+        // `nearest_on_branch`'s scan); without a branch, the scan of branch 0.
+        let (axis_point, tangent) = match best {
+            Some(_) => on_segment(br, p, seg),
+            None => nearest_on_branch(br, p),
+        };
         let off = p - axis_point;
         let off = off - tangent * off.dot(&tangent);
         let radial = if off.norm() > MIN_VAL {
@@ -466,8 +471,17 @@ impl ObstacleWall {
     }
 }
 
+/// Nearest point of segment `i` of `br` to `p` and the segment's unit tangent.
+fn on_segment(br: &Branch, p: &Vec3, i: usize) -> (Vec3, Vec3) {
+    let a = br.points[i];
+    let seg = br.points[i + 1] - a;
+    let len2 = seg.norm_squared().max(MIN_VAL);
+    let u = ((p - a).dot(&seg) / len2).clamp(0.0, 1.0);
+    (a + seg * u, seg / len2.sqrt())
+}
+
 /// Nearest polyline point and the segment's unit tangent.
-fn nearest_on_branch(br: &Branch, p: &Vec3) -> (Vec3, Vec3) {
+pub(super) fn nearest_on_branch(br: &Branch, p: &Vec3) -> (Vec3, Vec3) {
     let mut best = (Real::INFINITY, br.points[0], Vec3::x());
     for i in 0..br.points.len().saturating_sub(1) {
         let a = br.points[i];
