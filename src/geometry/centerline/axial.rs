@@ -204,6 +204,9 @@ impl AxialChunks {
     /// A certified lower bound on the distance from `p` to the whole polyline \[m\].
     #[inline]
     pub fn lower_bound(&self, p: &Vec3) -> Real {
+        if self.chunks.len() == 1 {
+            return self.chunk_bound(0, p);
+        }
         let mut lb = Real::INFINITY;
         if self.groups.is_empty() {
             for c in 0..self.chunks.len() {
@@ -211,6 +214,14 @@ impl AxialChunks {
             }
             return lb;
         }
+        self.lower_bound_grouped(p)
+    }
+
+    /// [`AxialChunks::lower_bound`] with groups (kept out of line: the common straight case
+    /// stays small).
+    #[inline(never)]
+    fn lower_bound_grouped(&self, p: &Vec3) -> Real {
+        let mut lb = Real::INFINITY;
         for g in 0..self.groups.len() {
             // A group whose sphere is no nearer than the bound so far cannot lower it.
             if self.group_bound(g, p) < lb {
@@ -241,6 +252,11 @@ impl AxialChunks {
     #[inline(always)]
     pub fn search(&self, p: &Vec3, mut eval: impl FnMut(usize) -> Real) {
         let n = self.chunks.len();
+        if n == 1 {
+            // A straight polyline: one walk.
+            self.scan(0, p, Real::INFINITY, &mut eval);
+            return;
+        }
         if n == 0 {
             return;
         }
@@ -274,6 +290,7 @@ impl AxialChunks {
 
     /// [`AxialChunks::search`] with groups: the nearest-looking chunk of the nearest-looking
     /// group first, then every group and chunk whose bound does not exclude it.
+    #[inline(never)]
     fn search_grouped(&self, p: &Vec3, mut eval: impl FnMut(usize) -> Real) {
         let mut g0 = 0;
         let mut lb = Real::INFINITY;
@@ -350,8 +367,9 @@ impl AxialChunks {
         }
         best2 = eval(ch.first + k);
         limit = Self::threshold(ch.tol, best2);
-        for (j, &s_j) in s.iter().enumerate().take(segs).skip(k + 1) {
-            let gap = s_j - s_p;
+        #[allow(clippy::needless_range_loop)] // j indexes the segments, s_j their start
+        for j in k + 1..segs {
+            let gap = s[j] - s_p;
             if gap * gap + r2 > limit {
                 break;
             }
