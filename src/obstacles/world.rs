@@ -68,6 +68,10 @@ pub struct ObstacleWorld {
     sweep: Vec<(Real, Real)>,
     /// Scratch: centre \[m\] and radius \[m\] of each body's swept ball.
     swept: Vec<(Vec3, Real)>,
+    /// Scratch: the bodies' centres \[m\] and the flow velocity there \[m/s\], evaluated
+    /// together (per-time work of the field done once).
+    centres: Vec<Vec3>,
+    flow_u: Vec<Vec3>,
     /// Bodies sorted by the start of their swept extent (kept between steps: nearly sorted).
     order: Vec<u32>,
     near: NearCache,
@@ -134,6 +138,8 @@ impl ObstacleWorld {
             proven: Vec::new(),
             sweep: Vec::new(),
             swept: Vec::new(),
+            centres: Vec::new(),
+            flow_u: Vec::new(),
             order: Vec::new(),
             near: NearCache::default(),
             t_states: 0.0,
@@ -226,7 +232,7 @@ impl ObstacleWorld {
         let a = m.geometry.bounding_radius();
         let mut p = Vec3::zeros();
         for _ in 0..32 {
-            let (b, s) = match (m.half_window, m.wall.centerline.project(robot)) {
+            let (b, s) = match (m.half_window, m.wall.project(robot)) {
                 (Some(hw), Some(pr)) => {
                     let off = self.rng.random_range(-hw..hw);
                     m.wall.walk(pr.branch, pr.s, off, a, &mut self.rng)
@@ -261,7 +267,7 @@ impl ObstacleWorld {
         let a = m.geometry.bounding_radius();
         // Spread re-entries over a few body sizes so they do not stack.
         let jitter = self.rng.random_range(0.0..8.0) * a;
-        let (b, s) = match (m.half_window, m.wall.centerline.project(robot)) {
+        let (b, s) = match (m.half_window, m.wall.project(robot)) {
             (Some(hw), Some(pr)) => {
                 let d = if upstream { -hw + jitter } else { hw - jitter };
                 m.wall.walk(pr.branch, pr.s, d, a, &mut self.rng)
@@ -300,10 +306,13 @@ impl ObstacleWorld {
         let decay = (-h / m.relaxation_time.max(MIN_VAL)).exp();
         let law = m.law;
         let drift = m.weight / m.drag;
-        for s in &mut self.states {
+        self.centres.clear();
+        self.centres.extend(self.states.iter().map(|s| s.position));
+        flow.velocities(&self.centres, t, &mut self.flow_u);
+        for (s, u) in self.states.iter_mut().zip(&self.flow_u) {
             let p = s.position;
             // Drag toward the flow, exact for constant u over h (stable for h ≫ τ).
-            let u_eff = flow.velocity(&p, t) + drift;
+            let u_eff = u + drift;
             let mut v_new = u_eff + (s.velocity - u_eff) * decay;
             // Robot contact, implicit in the indentation: d1 + (h K / γ) d1^{3/2} = d_pred.
             let r = p - robot_p;
@@ -451,7 +460,6 @@ impl ObstacleWorld {
         let a = m.geometry.bounding_radius();
         let tangent = m
             .wall
-            .centerline
             .project(robot)
             .map(|p| p.tangent)
             .unwrap_or_else(Vec3::x);
