@@ -264,28 +264,49 @@ impl AxialChunks {
             return self.search_grouped(p, eval);
         }
         // The chunk with the smallest bound first: its best prunes the others.
-        let mut start = 0;
-        if n > 1 {
-            let mut lb = Real::INFINITY;
-            for c in 0..n {
-                let b = self.chunk_bound(c, p);
-                if b < lb {
-                    lb = b;
-                    start = c;
-                }
+        let start = self.nearest_looking(0, n, p);
+        let best2 = self.scan(start, p, Real::INFINITY, &mut eval);
+        self.scan_rest(0, n, start, p, best2, &mut eval);
+    }
+
+    /// The chunk in `lo..hi` with the smallest bound (the first of equals).
+    #[inline(always)]
+    fn nearest_looking(&self, lo: usize, hi: usize, p: &Vec3) -> usize {
+        let mut start = lo;
+        let mut lb = Real::INFINITY;
+        for c in lo..hi {
+            let b = self.chunk_bound(c, p);
+            if b < lb {
+                lb = b;
+                start = c;
             }
         }
-        let mut best2 = self.scan(start, p, Real::INFINITY, &mut eval);
-        for c in 0..n {
-            if c == start {
+        start
+    }
+
+    /// Walks every chunk of `lo..hi` but `skip` whose bound does not exclude it; returns the
+    /// best squared distance \[m²\].
+    #[inline(always)]
+    fn scan_rest(
+        &self,
+        lo: usize,
+        hi: usize,
+        skip: usize,
+        p: &Vec3,
+        mut best2: Real,
+        eval: &mut impl FnMut(usize) -> Real,
+    ) -> Real {
+        for c in lo..hi {
+            if c == skip {
                 continue;
             }
             let b = self.chunk_bound(c, p);
             if b > 0.0 && b * b > best2 {
                 continue;
             }
-            best2 = self.scan(c, p, best2, &mut eval);
+            best2 = self.scan(c, p, best2, eval);
         }
+        best2
     }
 
     /// [`AxialChunks::search`] with groups: the nearest-looking chunk of the nearest-looking
@@ -301,31 +322,15 @@ impl AxialChunks {
                 g0 = g;
             }
         }
-        let mut start = self.groups[g0].lo;
-        let mut lb = Real::INFINITY;
-        for c in self.groups[g0].lo..self.groups[g0].hi {
-            let b = self.chunk_bound(c, p);
-            if b < lb {
-                lb = b;
-                start = c;
-            }
-        }
+        let start = self.nearest_looking(self.groups[g0].lo, self.groups[g0].hi, p);
         let mut best2 = self.scan(start, p, Real::INFINITY, &mut eval);
         for g in 0..self.groups.len() {
             let b = self.group_bound(g, p);
             if b > 0.0 && b * b > best2 {
                 continue;
             }
-            for c in self.groups[g].lo..self.groups[g].hi {
-                if c == start {
-                    continue;
-                }
-                let b = self.chunk_bound(c, p);
-                if b > 0.0 && b * b > best2 {
-                    continue;
-                }
-                best2 = self.scan(c, p, best2, &mut eval);
-            }
+            let (lo, hi) = (self.groups[g].lo, self.groups[g].hi);
+            best2 = self.scan_rest(lo, hi, start, p, best2, &mut eval);
         }
     }
 
