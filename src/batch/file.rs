@@ -361,24 +361,13 @@ fn scenario_layer(origin: &str, key: &str, name: &str) -> Result<(String, String
     Ok((format!("{origin}: {key} `{name}`"), s.toml.to_string()))
 }
 
+/// A partial spec file named by `key`, its relative paths relative to its own folder.
 fn file_layer(origin: &str, key: &str, path: &Path) -> Result<(String, String), BatchError> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        BatchError::invalid(
-            origin,
-            format!("{key}: cannot read {}: {e}", path.display()),
-        )
-    })?;
-    // Relative file paths in it are relative to its own folder.
-    let origin_file = path.display().to_string();
-    let dir = path.parent().unwrap_or_else(|| Path::new(""));
-    let text = crate::spec_paths::rebase_text(&text, &origin_file, dir).map_err(|source| {
-        BatchError::Spec {
-            origin: origin.into(),
-            entry: key.into(),
-            source,
-        }
-    })?;
-    Ok((origin_file, text))
+    crate::spec_paths::read_spec_file(path).map_err(|source| BatchError::Spec {
+        origin: origin.into(),
+        entry: key.into(),
+        source,
+    })
 }
 
 fn mesh_layer(origin: &str, key: &str, path: &Path) -> (String, String) {

@@ -95,13 +95,8 @@ pub fn resolve_spec_layers(
         layers.push((format!("scenario {name}"), s.toml.to_string()));
     }
     if let Some(path) = spec_file {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| BadInput(format!("cannot read spec file {}: {e}", path.display())))?;
         // Relative file paths in a spec file are relative to its folder.
-        let origin = path.display().to_string();
-        let dir = path.parent().unwrap_or_else(|| Path::new(""));
-        let text = endonav::spec_paths::rebase_text(&text, &origin, dir)?;
-        layers.push((origin, text));
+        layers.push(endonav::spec_paths::read_spec_file(path)?);
     }
     for (i, l) in extra.iter().enumerate() {
         layers.push((format!("command-line option {}", i + 1), l.clone()));

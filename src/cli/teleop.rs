@@ -54,11 +54,7 @@ fn anatomy_layer(path: &std::path::Path) -> anyhow::Result<String> {
             path.display().to_string()
         ));
     }
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| BadInput(format!("cannot read --anatomy {}: {e}", path.display())))?;
-    let origin = path.display().to_string();
-    let dir = path.parent().unwrap_or_else(|| std::path::Path::new(""));
-    Ok(endonav::spec_paths::rebase_text(&text, &origin, dir)?)
+    Ok(endonav::spec_paths::read_spec_file(path)?.1)
 }
 
 /// Opens the panel; returns when the window is closed.
