@@ -6,7 +6,6 @@
 
 mod contact;
 mod csv;
-mod lumen_grid;
 mod model;
 mod near;
 mod rapier_set;

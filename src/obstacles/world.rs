@@ -12,9 +12,9 @@ use rapier3d_f64::prelude::RigidBodyHandle;
 
 use crate::flow::FlowField;
 use crate::math::{MIN_VAL, Real, Vec3};
-use crate::obstacles::lumen_grid::SegmentRef;
 use crate::obstacles::near::{NearCache, scan};
 use crate::obstacles::rapier_set::RapierSet;
+use crate::obstacles::wall::SegmentRef;
 use crate::obstacles::{LumenCheck, NearObstacle, ObstacleModel};
 
 /// Newton iterations of the implicit robot-contact solve (converges in 3–5).
