@@ -75,6 +75,15 @@ fn put_short(dst: &mut [u8], src: &[u8]) {
     }
 }
 
+/// Writes `bytes` (at most 32) and a comma at `buf[*pos..]`, advancing `pos`.
+#[inline(always)]
+fn put_field(buf: &mut [u8], pos: &mut usize, bytes: &[u8]) {
+    let dst = &mut buf[*pos..];
+    put_short(dst, bytes);
+    dst[bytes.len()] = b',';
+    *pos += bytes.len() + 1;
+}
+
 /// Writes `v` in decimal at the end of `out`; returns the number of digits.
 fn decimal(mut v: u32, out: &mut [u8; 10]) -> usize {
     let mut n = 0;
@@ -123,20 +132,18 @@ impl<W: Write> DatasetWriter<W> {
     /// Appends `bytes` (at most 32) and a comma.
     #[inline(always)]
     fn push_field(&mut self, bytes: &[u8]) {
-        let dst = &mut self.buf[self.pos..];
-        put_short(dst, bytes);
-        dst[bytes.len()] = b',';
-        self.pos += bytes.len() + 1;
+        put_field(&mut self.buf, &mut self.pos, bytes);
     }
 
     #[inline(always)]
     fn num(&mut self, v: f64) {
         if v.is_finite() {
-            let text = self.fmt.format_finite(v).as_bytes();
-            let dst = &mut self.buf[self.pos..];
-            put_short(dst, text);
-            dst[text.len()] = b',';
-            self.pos += text.len() + 1;
+            // Disjoint fields: the formatter's text goes straight into the row buffer.
+            put_field(
+                &mut self.buf,
+                &mut self.pos,
+                self.fmt.format_finite(v).as_bytes(),
+            );
         } else {
             self.push_field(b"NaN");
         }
