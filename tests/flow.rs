@@ -436,6 +436,51 @@ fn bend_cross_section_carries_the_flow() {
 }
 
 #[test]
+fn tapering_flow_is_divergence_free() {
+    // A cone, R from 1.5 mm to 1.0 mm over 10 mm (R' = −0.05), one segment. Blood is
+    // incompressible: ∇·u = 0 (continuity). Central differences, h = 1 µm: truncation
+    // O(h² u'''), rounding ~1e-16 |u|/h, both far below 1e-6 |u|/R. The tangent-only field
+    // would give ∇·u = ∂u_s/∂s ≈ −2 u_s R'/R ≈ 0.08 |u|/R here.
+    let (r_in, r_out, len) = (1.5e-3, 1.0e-3, 0.01);
+    let graph = CenterlineGraph {
+        branches: vec![Branch::new(
+            vec![Vec3::zeros(), Vec3::new(len, 0.0, 0.0)],
+            vec![r_in, r_out],
+        )],
+    };
+    for profile in [ProfileKind::Uniform, ProfileKind::Poiseuille] {
+        let flow = Flow::compile(&spec(profile), &graph, RHO_F, ETA).unwrap();
+        let t = 0.2;
+        let h = 1e-6;
+        for x in [0.003, 0.005, 0.007] {
+            let r = r_in + (r_out - r_in) * x / len;
+            for (xi, angle) in [(0.0, 0.0), (0.3, 1.0), (0.7, 2.5), (0.9, -2.0)] {
+                let p = Vec3::new(x, xi * r * f64::cos(angle), xi * r * f64::sin(angle));
+                let mut div = 0.0;
+                for k in 0..3 {
+                    let mut e = Vec3::zeros();
+                    e[k] = h;
+                    div +=
+                        (flow.velocity(&(p + e), t)[k] - flow.velocity(&(p - e), t)[k]) / (2.0 * h);
+                }
+                let u = flow.velocity(&p, t);
+                assert!(
+                    div.abs() < 1e-6 * u.norm() / r,
+                    "{profile:?} at {p:?}: div {div} for |u| {}",
+                    u.norm()
+                );
+                // Streamlines keep ρ/R: u_ρ / u_x = ρ R' / R (the stream function's ratio).
+                if xi > 0.0 {
+                    let radial = Vec3::new(0.0, p.y, p.z) / (xi * r);
+                    let want = xi * (r_out - r_in) / len;
+                    assert!((u.dot(&radial) / u.x - want).abs() < 1e-12, "{p:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
 fn stenosis_conserves_flow_and_speeds_up_in_the_throat() {
     // Q through planes at the throat (x = 10 mm, R = R0/2) and upstream (x = 7 mm): the local
     // mean speed is Q/(π R(s)²), so the flux is Q everywhere (1e-6, quadrature on the exact

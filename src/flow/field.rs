@@ -10,7 +10,7 @@ use crate::flow::network::{self, BranchHit, FlowBranch};
 use crate::flow::profile::Profile;
 use crate::flow::spec::{FlowSpec, ProfileKind, TableQuantity, WaveformKind};
 use crate::flow::womersley::Womersley;
-use crate::geometry::centerline::CenterlineGraph;
+use crate::geometry::centerline::{CenterlineGraph, SegmentGrid};
 use crate::math::Vec3;
 
 /// Time step of the provided [`FlowField::acceleration`] central difference \[s\].
@@ -103,6 +103,9 @@ pub struct Network {
     pub blend: f64,
     /// Inlet radius R_in \[m\] (branch 0 at s = 0).
     pub inlet_radius: f64,
+    /// Per-cell candidate segments and branches (networks of at most [`MAX_BLEND`]
+    /// branches; `None` otherwise): the same hits as the chunk search, fewer tests.
+    grid: Option<SegmentGrid>,
 }
 
 impl Flow {
@@ -203,12 +206,14 @@ impl Flow {
                 Profile::Womersley(Box::new(wo))
             }
         };
+        let grid = Network::grid(&branches, spec.blend);
         Ok(Flow::Network(Box::new(Network {
             waveform,
             profile,
             branches,
             blend: spec.blend,
             inlet_radius,
+            grid,
         })))
     }
 
@@ -252,6 +257,38 @@ impl Flow {
 }
 
 impl Network {
+    /// The candidate grid of `branches` with blend zone half-width `blend` (local radii):
+    /// cells a tenth of the smallest radius (a point's candidates are then about five
+    /// segments per branch near the wall), covering 1.25 largest radii around the
+    /// centerlines, at most 2²⁰ cells (larger cells beyond). A branch matters within
+    /// blend · R_max of the nearest (the weight is 0 beyond; 1e-6 relative spare).
+    fn grid(branches: &[FlowBranch], blend: f64) -> Option<SegmentGrid> {
+        if branches.len() > MAX_BLEND {
+            return None;
+        }
+        let lines: Vec<_> = branches.iter().map(FlowBranch::polyline).collect();
+        let reach: Vec<f64> = branches
+            .iter()
+            .map(|b| blend.max(0.0) * b.max_radius() * (1.0 + 1e-6))
+            .collect();
+        let r_min = branches
+            .iter()
+            .map(FlowBranch::min_radius)
+            .fold(f64::INFINITY, f64::min);
+        let r_max = branches
+            .iter()
+            .map(FlowBranch::max_radius)
+            .fold(0.0, f64::max);
+        SegmentGrid::new(
+            &lines,
+            &reach,
+            1.25 * r_max,
+            0.1 * r_min,
+            1 << 20,
+            MAX_BLEND,
+        )
+    }
+
     /// The nearest branches to `p` (at most [`MAX_BLEND`]), closest first; with at most
     /// [`MAX_BLEND`] branches, only those that can have a blend weight (the others are left
     /// out, which changes no result: [`Network::blended`] gives them weight 0).
@@ -270,6 +307,14 @@ impl Network {
     /// [`Network::nearest`] into `hits`, returning the count.
     #[inline(always)]
     fn nearest_into(&self, p: &Vec3, hits: &mut [BranchHit; MAX_BLEND]) -> usize {
+        if let Some(list) = self.grid.as_ref().and_then(|g| g.lookup(p)) {
+            for (h, e) in hits.iter_mut().zip(list) {
+                let b = e.branch as usize;
+                *h = self.branches[b].project_range(p, b, e.lo as usize, e.hi as usize);
+            }
+            Self::sort_hits(&mut hits[..list.len()]);
+            return list.len();
+        }
         let nb = self.branches.len();
         if nb > MAX_BLEND {
             let (all, count) = self.nearest_all(p);
@@ -300,9 +345,15 @@ impl Network {
             d_min = d_min.min(hits[count].distance);
             count += 1;
         }
-        // Closest first, ties by branch index: the order of `nearest_all`'s stable insertion.
+        Self::sort_hits(&mut hits[..count]);
+        count
+    }
+
+    /// Closest first, ties by branch index: the order of `nearest_all`'s stable insertion.
+    #[inline(always)]
+    fn sort_hits(hits: &mut [BranchHit]) {
         let key = |h: &BranchHit| (h.distance, h.branch);
-        for k in 1..count {
+        for k in 1..hits.len() {
             let cur = hits[k];
             let mut i = k;
             while i > 0 && {
@@ -314,7 +365,6 @@ impl Network {
             }
             hits[i] = cur;
         }
-        count
     }
 
     /// The nearest [`MAX_BLEND`] branches to `p` over every branch, closest first.
@@ -369,7 +419,11 @@ impl Network {
         let br = &self.branches[h.branch];
         let r = h.radius;
         let axial = self.profile.speed(w, h.rho / r, r, t) * br.scale / (r * r);
-        h.tangent * axial
+        if h.radial == Vec3::zeros() {
+            h.tangent * axial
+        } else {
+            (h.tangent + h.radial) * axial
+        }
     }
 }
 
@@ -420,7 +474,11 @@ impl Network {
     #[inline]
     fn velocity_with(&self, p: &Vec3, w: f64, t: f64) -> Vec3 {
         if let [only] = self.branches.as_slice() {
-            return self.branch_velocity(&only.project(p, 0), w, t);
+            let hit = match self.grid.as_ref().and_then(|g| g.lookup(p)) {
+                Some([e]) => only.project_range(p, 0, e.lo as usize, e.hi as usize),
+                _ => only.project(p, 0),
+            };
+            return self.branch_velocity(&hit, w, t);
         }
         let mut hits = [BranchHit::default(); MAX_BLEND];
         let count = self.nearest_into(p, &mut hits);
@@ -461,6 +519,7 @@ mod tests {
                 panic!("a network");
             };
             let mut pruned = 0;
+            let mut gridded = 0;
             for t in 0..20_000 {
                 let p = if t % 3 == 0 {
                     // Around the junction at (12, 0, 1.5) mm.
@@ -477,6 +536,7 @@ mod tests {
                         rng.random_range(-1e-3..4e-3),
                     )
                 };
+                gridded += n.grid.as_ref().unwrap().lookup(&p).is_some() as usize;
                 let (fast, nf) = n.nearest(&p);
                 let (all, na) = n.nearest_all(&p);
                 pruned += (nf < na) as usize;
@@ -486,8 +546,49 @@ mod tests {
                 assert_eq!(n.blended(&fast[..nf], r), n.blended(&all[..na], r), "{p:?}");
                 assert_eq!(fast[0], all[0]);
             }
-            // Most points are far from the other branches: pruning is exercised.
+            // Most points are far from the other branches: pruning is exercised; and most
+            // are answered by the grid's lists.
             assert!(pruned > 5_000, "{pruned}");
+            assert!(gridded > 5_000, "{gridded}");
         }
+    }
+
+    /// On one curved, tapering branch the grid's segment ranges give the velocity of the
+    /// chunk search bit for bit.
+    #[test]
+    fn grid_ranges_change_no_bit_on_one_branch() {
+        let n = 60;
+        let pts: Vec<Vec3> = (0..=n)
+            .map(|k| {
+                let a = 2.0 * k as f64 / n as f64;
+                Vec3::new(0.01 * a.sin(), 0.01 * (1.0 - a.cos()), 0.002 * a)
+            })
+            .collect();
+        let radii: Vec<f64> = (0..=n)
+            .map(|k| 1.5e-3 - 4e-4 * k as f64 / n as f64)
+            .collect();
+        let g = CenterlineGraph {
+            branches: vec![crate::geometry::centerline::Branch::new(pts, radii)],
+        };
+        let spec = FlowSpec {
+            profile: ProfileKind::Poiseuille,
+            ..FlowSpec::default()
+        };
+        let Flow::Network(net) = Flow::compile(&spec, &g, 1060.0, 3.5e-3).unwrap() else {
+            panic!("a network");
+        };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let mut gridded = 0;
+        for _ in 0..20_000 {
+            let p = Vec3::new(
+                rng.random_range(-2e-3..0.012),
+                rng.random_range(-2e-3..0.018),
+                rng.random_range(-2e-3..0.006),
+            );
+            gridded += net.grid.as_ref().unwrap().lookup(&p).is_some() as usize;
+            let direct = net.branch_velocity(&net.branches[0].project(&p, 0), 0.1, 0.0);
+            assert_eq!(net.velocity_with(&p, 0.1, 0.0), direct, "{p:?}");
+        }
+        assert!(gridded > 2_000, "{gridded}");
     }
 }

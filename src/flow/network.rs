@@ -19,6 +19,8 @@ pub struct FlowBranch {
     tangents: Vec<Vec3>,
     /// Lumen radius at each point \[m\].
     radii: Vec<f64>,
+    /// Taper dR/ds at each point \[-\] (mean of the adjacent segments', like `tangents`).
+    slopes: Vec<f64>,
     /// Nearly straight runs of segments with certified distance bounds
     /// ([`AxialChunks`]): a projection tests only the segments that can be nearest.
     axial: AxialChunks,
@@ -47,6 +49,9 @@ pub struct BranchHit {
     pub radius: f64,
     /// Smoothed unit tangent (downstream).
     pub tangent: Vec3,
+    /// The radial velocity per unit axial speed, (w/R) dR/ds \[-\], w the radial offset
+    /// vector: streamlines keep r/R constant in a tapering branch (zero where R is constant).
+    pub radial: Vec3,
 }
 
 impl FlowBranch {
@@ -68,6 +73,33 @@ impl FlowBranch {
             best.0
         });
         self.hit(p, branch, best)
+    }
+
+    /// [`FlowBranch::project`] when only the segments `lo..=hi` can be the nearest (a
+    /// [`crate::geometry::centerline::SegmentGrid`] cell's list): the same hit, bit for bit.
+    #[inline(always)]
+    pub fn project_range(&self, p: &Vec3, branch: usize, lo: usize, hi: usize) -> BranchHit {
+        let mut best = (f64::INFINITY, 0usize, 0.0);
+        for i in lo..=hi {
+            let d = p - self.points[i];
+            let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
+            let e = d - self.dirs[i] * x;
+            let d2 = e.norm_squared();
+            if d2 < best.0 {
+                best = (d2, i, x);
+            }
+        }
+        self.hit(p, branch, best)
+    }
+
+    /// The polyline points \[m\] and their chunks (to build a grid over the branches).
+    pub(crate) fn polyline(&self) -> (&[Vec3], &AxialChunks) {
+        (&self.points, &self.axial)
+    }
+
+    /// Smallest radius of the branch \[m\].
+    pub(crate) fn min_radius(&self) -> f64 {
+        self.radius_range().0
     }
 
     /// A certified lower bound on the distance from `p` to this branch \[m\].
@@ -112,12 +144,21 @@ impl FlowBranch {
             let t = t0 * (1.0 - u) + t1 * u;
             t / t.norm().max(MIN_VAL)
         };
+        let radius = self.radii[i] + (self.radii[i + 1] - self.radii[i]) * u;
+        let (s0, s1) = (self.slopes[i], self.slopes[i + 1]);
+        let slope = if s0 == s1 { s0 } else { s0 + (s1 - s0) * u };
+        let radial = if slope == 0.0 {
+            Vec3::zeros()
+        } else {
+            (e - self.dirs[i] * axial) * (slope / radius)
+        };
         BranchHit {
             branch,
             distance: d2.sqrt(),
             rho,
-            radius: self.radii[i] + (self.radii[i + 1] - self.radii[i]) * u,
+            radius,
             tangent,
+            radial,
         }
     }
 
@@ -192,6 +233,14 @@ pub fn build(graph: &CenterlineGraph, split: &Split) -> Result<Vec<FlowBranch>, 
         }
         tangents.push(dirs[n - 2]);
         let r_min = br.radii.iter().cloned().fold(f64::INFINITY, f64::min);
+        let seg_slope = |i: usize| (br.radii[i + 1] - br.radii[i]) / lens[i];
+        let slopes = (0..n)
+            .map(|i| match i {
+                0 => seg_slope(0),
+                i if i == n - 1 => seg_slope(n - 2),
+                i => 0.5 * (seg_slope(i - 1) + seg_slope(i)),
+            })
+            .collect();
         out.push(FlowBranch {
             axial: AxialChunks::new(&br.points, CHUNK_DEVIATION * r_min),
             r_max: br.radii.iter().cloned().fold(0.0, f64::max),
@@ -199,6 +248,7 @@ pub fn build(graph: &CenterlineGraph, split: &Split) -> Result<Vec<FlowBranch>, 
             dirs,
             lens,
             tangents,
+            slopes,
             radii: br.radii.clone(),
             fraction: f64::NAN,
             scale: 0.0,

@@ -5,6 +5,7 @@ mod axial;
 mod extract;
 mod format;
 mod graph;
+mod grid;
 mod index;
 mod merge;
 mod vmtk;
@@ -16,6 +17,7 @@ pub use format::{
 };
 pub(crate) use graph::project_on_segment;
 pub use graph::{Branch, CenterlineGraph, CenterlineProjection};
+pub use grid::{GridEntry, SegmentGrid};
 pub use index::CenterlineIndex;
 pub use merge::{RadiusPath, distance_to_polyline, graph_from_paths};
 pub use vmtk::{VMTK_RADIUS_ARRAY, read_vmtk_centerline, vmtk_graph, vmtk_polylines};
