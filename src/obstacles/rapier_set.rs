@@ -30,9 +30,9 @@ pub(crate) struct RapierSet {
 }
 
 impl RapierSet {
-    /// An empty world with the wall of `model`.
-    pub fn new(model: &ObstacleModel) -> Self {
-        let params = IntegrationParameters {
+    /// Rapier's integration parameters for `model`.
+    fn params(model: &ObstacleModel) -> IntegrationParameters {
+        IntegrationParameters {
             dt: model.rapier_dt,
             // Tolerances scale with the body size (µm), not rapier's default metre.
             length_unit: model.geometry.half_thickness,
@@ -47,7 +47,12 @@ impl RapierSet {
             // contacts (4 is rapier's default, for piles).
             num_solver_iterations: 1,
             ..IntegrationParameters::default()
-        };
+        }
+    }
+
+    /// An empty world with the wall of `model`.
+    pub fn new(model: &ObstacleModel) -> Self {
+        let params = Self::params(model);
         let mut colliders = ColliderSet::new();
         colliders.insert(
             ColliderBuilder::new(model.wall_shape.clone())
@@ -67,6 +72,12 @@ impl RapierSet {
             soft_bodies: SoftBodySet::new(),
             ccd: CCDSolver::new(),
         }
+    }
+
+    /// The distance within which rapier creates contacts for bodies of `model` \[m\]
+    /// (`normalized_prediction_distance` × `length_unit`, as in [`RapierSet::new`]).
+    pub fn prediction_distance(model: &ObstacleModel) -> Real {
+        Self::params(model).prediction_distance()
     }
 
     /// Adds a body of `model` at `p` \[m\] moving at `v` \[m/s\], disc axis `axis` \[-\]

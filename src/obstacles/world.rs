@@ -378,9 +378,11 @@ impl ObstacleWorld {
         let m = &self.model;
         let wall = &m.wall;
         let a = m.geometry.bounding_radius();
-        // Rapier's contact prediction is a fraction of the body size: one bounding radius of
-        // margin covers it.
-        let margin = a;
+        // Rapier creates contacts within its prediction distance of a surface only: a body
+        // kept farther than that from the wall and the other bodies through its whole step is
+        // moved by rapier exactly as a free body is (x + v h). Four times that distance of
+        // margin covers it with room for rounding.
+        let margin = 4.0 * RapierSet::prediction_distance(m);
         let lip = 1.0 + wall.radius_slope;
         for (i, s) in self.states.iter().enumerate() {
             let travel = s.velocity.norm() * h;
