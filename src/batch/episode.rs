@@ -65,7 +65,7 @@ pub fn write_episode(
     let mut controller = model
         .spec
         .controller
-        .build(&model)
+        .build_shared(&model)
         .map_err(std::io::Error::other)?;
     let mut sim = Simulation::from_model(model);
     let file = AtomicFile::create(&dir.join("dataset.csv"))?;

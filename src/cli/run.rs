@@ -166,7 +166,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
 /// Compiles, runs and writes `dataset.csv`, `spec.toml`, `summary.json` (each atomically).
 pub fn execute(cfg: &RunConfig) -> anyhow::Result<Summary> {
     let model = Arc::new(Model::compile(&cfg.spec)?);
-    let mut controller = cfg.spec.controller.build(&model)?;
+    let mut controller = cfg.spec.controller.build_shared(&model)?;
     if cfg.out.exists() && !cfg.out.is_dir() {
         return Err(BadInput(format!(
             "--out {}: exists and is not a folder",

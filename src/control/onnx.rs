@@ -39,8 +39,14 @@ impl std::fmt::Debug for OnnxPolicy {
 
 impl OnnxPolicy {
     /// Loads and optimizes the policy in `path` for `model` (input fixed to `[1, OBS_DIM]` f32).
-    /// Checks once that it maps such an input to 3 finite outputs.
+    /// Checks once that it maps such an input to 3 finite outputs. Keeps a copy of `model`;
+    /// [`OnnxPolicy::load_shared`] shares one instead.
     pub fn load(path: &Path, model: &Model) -> Result<Self, SpecError> {
+        Self::load_shared(path, Arc::new(model.clone()))
+    }
+
+    /// [`OnnxPolicy::load`] sharing `model` (no copy of its mesh and flow tables).
+    pub fn load_shared(path: &Path, model: Arc<Model>) -> Result<Self, SpecError> {
         let bad = |m: String| SpecError::invalid("controller.policy", path.display(), &m);
         let plan = tract_onnx::onnx()
             .model_for_path(path)
@@ -50,9 +56,9 @@ impl OnnxPolicy {
             .map_err(|e| bad(format!("not a usable ONNX policy: {e:#}")))?;
         let p = Self {
             plan,
-            model: Arc::new(model.clone()),
-            path: path.to_path_buf(),
             prev_gradient: model.applied_gradient(&Vec3::zeros()),
+            model,
+            path: path.to_path_buf(),
             input: vec![0.0; OBS_DIM],
         };
         let probe = p.eval().map_err(bad)?;

@@ -1,6 +1,7 @@
 //! The `[controller]` section of the spec.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
@@ -133,8 +134,23 @@ impl ControllerSpec {
         Ok(())
     }
 
-    /// The controller this spec describes, for a compiled model.
+    /// The controller this spec describes, for a compiled model (an ONNX policy keeps a copy
+    /// of it; [`ControllerSpec::build_shared`] shares it instead).
     pub fn build(&self, model: &Model) -> Result<Box<dyn Controller>, SpecError> {
+        self.build_with(model, || Arc::new(model.clone()))
+    }
+
+    /// [`ControllerSpec::build`] for a shared model: what batches and `endonav run` use, so
+    /// that an episode does not copy the mesh and the flow tables.
+    pub fn build_shared(&self, model: &Arc<Model>) -> Result<Box<dyn Controller>, SpecError> {
+        self.build_with(model, || model.clone())
+    }
+
+    fn build_with(
+        &self,
+        model: &Model,
+        shared: impl FnOnce() -> Arc<Model>,
+    ) -> Result<Box<dyn Controller>, SpecError> {
         let params = AutopilotParams {
             speed: self.speed,
             lookahead: self.lookahead,
@@ -164,7 +180,7 @@ impl ControllerSpec {
                 let path = self.policy.as_deref().ok_or_else(|| {
                     SpecError::invalid("controller.policy", "(missing)", "needs a .onnx file")
                 })?;
-                onnx_policy(path, model)?
+                onnx_policy(path, shared)?
             }
         })
     }
@@ -181,12 +197,21 @@ impl ControllerSpec {
 }
 
 #[cfg(feature = "onnx")]
-fn onnx_policy(path: &std::path::Path, model: &Model) -> Result<Box<dyn Controller>, SpecError> {
-    Ok(Box::new(crate::control::OnnxPolicy::load(path, model)?))
+fn onnx_policy(
+    path: &std::path::Path,
+    model: impl FnOnce() -> Arc<Model>,
+) -> Result<Box<dyn Controller>, SpecError> {
+    Ok(Box::new(crate::control::OnnxPolicy::load_shared(
+        path,
+        model(),
+    )?))
 }
 
 #[cfg(not(feature = "onnx"))]
-fn onnx_policy(path: &std::path::Path, _model: &Model) -> Result<Box<dyn Controller>, SpecError> {
+fn onnx_policy(
+    path: &std::path::Path,
+    _model: impl FnOnce() -> Arc<Model>,
+) -> Result<Box<dyn Controller>, SpecError> {
     Err(SpecError::invalid(
         "controller.kind",
         "onnx",
