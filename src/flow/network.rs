@@ -62,10 +62,7 @@ impl FlowBranch {
     pub fn project(&self, p: &Vec3, branch: usize) -> BranchHit {
         let mut best = (f64::INFINITY, 0usize, 0.0);
         self.axial.search(p, |i| {
-            let d = p - self.points[i];
-            let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
-            let e = d - self.dirs[i] * x;
-            let d2 = e.norm_squared();
+            let (d2, x) = self.foot(p, i);
             // (distance, index)-lexicographic: the segments come in the search's order.
             if d2 < best.0 || (d2 == best.0 && i < best.1) {
                 best = (d2, i, x);
@@ -81,15 +78,20 @@ impl FlowBranch {
     pub fn project_range(&self, p: &Vec3, branch: usize, lo: usize, hi: usize) -> BranchHit {
         let mut best = (f64::INFINITY, 0usize, 0.0);
         for i in lo..=hi {
-            let d = p - self.points[i];
-            let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
-            let e = d - self.dirs[i] * x;
-            let d2 = e.norm_squared();
+            let (d2, x) = self.foot(p, i);
             if d2 < best.0 {
                 best = (d2, i, x);
             }
         }
         self.hit(p, branch, best)
+    }
+
+    /// Squared distance from `p` to segment `i` \[m²\] and its foot parameter \[m\].
+    #[inline(always)]
+    fn foot(&self, p: &Vec3, i: usize) -> (f64, f64) {
+        let d = p - self.points[i];
+        let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
+        ((d - self.dirs[i] * x).norm_squared(), x)
     }
 
     /// The polyline points \[m\] and their chunks (to build a grid over the branches).
@@ -116,17 +118,7 @@ impl FlowBranch {
     /// [`FlowBranch::project`] by a scan of every segment (the definition).
     #[cfg(test)]
     fn project_scan(&self, p: &Vec3, branch: usize) -> BranchHit {
-        let mut best = (f64::INFINITY, 0usize, 0.0);
-        for i in 0..self.lens.len() {
-            let d = p - self.points[i];
-            let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
-            let e = d - self.dirs[i] * x;
-            let d2 = e.norm_squared();
-            if d2 < best.0 {
-                best = (d2, i, x);
-            }
-        }
-        self.hit(p, branch, best)
+        self.project_range(p, branch, 0, self.lens.len() - 1)
     }
 
     /// The hit of segment `i` at foot parameter `x` \[m\], `d2` \[m²\] away.
