@@ -1,4 +1,5 @@
-//! The flow field u(p, t) = w_b(s, t) · U(ρ/R(s)) · t̂(s), and its compilation from the spec.
+//! The flow field u(p, t) = w_b(s, t) · U(ρ/R(s)) · (t̂(s) + R'(s) w/R(s)) (docs/flow.md), and its
+//! compilation from the spec.
 
 use std::f64::consts::PI;
 
