@@ -45,6 +45,19 @@ pub fn is_finite(v: &Vec3) -> bool {
     v.x.is_finite() && v.y.is_finite() && v.z.is_finite()
 }
 
+/// Squared distance from `p` to the segment `a`–`b` \[m²\] (a degenerate segment is its point).
+#[inline]
+pub fn point_segment_d2(p: &Vec3, a: &Vec3, b: &Vec3) -> Real {
+    let ab = b - a;
+    let len2 = ab.norm_squared();
+    let u = if len2 > 0.0 {
+        ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p - (a + ab * u)).norm_squared()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

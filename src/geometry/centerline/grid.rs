@@ -36,9 +36,7 @@ pub struct GridEntry {
 pub struct SegmentGrid {
     /// Corner of cell (0, 0, 0) \[m\].
     origin: Vec3,
-    /// Cell edge \[m\].
-    cell: Real,
-    /// 1 / cell \[1/m\].
+    /// 1 / cell edge \[1/m\].
     inv_cell: Real,
     /// Cells along x, y, z.
     dims: [usize; 3],
@@ -53,14 +51,7 @@ const REL: Real = 1e-9;
 
 /// Squared distance from `p` to the segment `a`–`b` \[m²\].
 fn seg_d2(a: &Vec3, b: &Vec3, p: &Vec3) -> Real {
-    let ab = b - a;
-    let len2 = ab.norm_squared();
-    let t = if len2 > 0.0 {
-        ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p - (a + ab * t)).norm_squared()
+    crate::math::point_segment_d2(p, a, b)
 }
 
 impl SegmentGrid {
@@ -155,7 +146,6 @@ impl SegmentGrid {
         }
         Some(Self {
             origin: lo,
-            cell,
             inv_cell: 1.0 / cell,
             dims,
             starts,
@@ -240,13 +230,9 @@ impl SegmentGrid {
         (b > a).then(|| &self.entries[a..b])
     }
 
-    /// Cell edge \[m\].
-    pub fn cell(&self) -> Real {
-        self.cell
-    }
-
     /// Number of cells with a list.
-    pub fn listed_cells(&self) -> usize {
+    #[cfg(test)]
+    fn listed_cells(&self) -> usize {
         self.starts.windows(2).filter(|w| w[1] > w[0]).count()
     }
 }

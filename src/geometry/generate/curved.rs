@@ -161,14 +161,7 @@ impl Curved {
 
 /// Distance from `p` to the segment `a`–`b` \[m\].
 pub(crate) fn point_segment(p: &Vec3, a: &Vec3, b: &Vec3) -> Real {
-    let ab = b - a;
-    let len2 = ab.norm_squared();
-    let u = if len2 > 0.0 {
-        ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p - (a + ab * u)).norm()
+    crate::math::point_segment_d2(p, a, b).sqrt()
 }
 
 /// Refuses non-positive or non-finite lengths.
