@@ -1,7 +1,7 @@
 //! `Data`: everything that changes during a run, grouped by what it depends on.
 
-use crate::forces::{ContactState, ForceBreakdown};
-use crate::geometry::WallCache;
+use crate::forces::{ContactState, ForceBreakdown, NearObstacle};
+use crate::geometry::{WallCache, WallSample};
 use crate::math::{Real, Vec3};
 
 /// The mutable half of a simulation.
@@ -30,10 +30,14 @@ pub struct Data {
     pub forces: ForceBreakdown,
     /// Whether `forces` belongs to the current state (cleared by `Simulation::data_mut`).
     pub forces_valid: bool,
+    /// The nearest wall at the current state, as the last evaluation sampled it.
+    pub wall: WallSample,
+    /// The local lumen radius the last evaluation's drag read \[m\] (NaN when it read none).
+    pub lumen_radius: Real,
     /// Wall-query acceleration state.
     pub wall_cache: WallCache,
     /// Obstacles within reach during the current step (empty without obstacles).
-    pub near_obstacles: Vec<crate::obstacles::NearObstacle>,
+    pub near_obstacles: Vec<NearObstacle>,
     /// Surface gap to the nearest obstacle at the end of the last step \[m\] (+inf: none).
     pub nearest_obstacle: Real,
     /// The flow's phase at this step (see [`crate::flow::SinusoidRotor`]).

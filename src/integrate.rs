@@ -5,145 +5,168 @@
 //! natural frequency at the expected peak indentation on the stiffer (unloading) branch, and
 //! (b) the normal motion per sub-step is at most `integrator.resolution` of that peak.
 //! The contact memory is updated after every sub-step; RK4 stages see it frozen. The action is
-//! held through all stages and sub-steps; stages produce no records.
+//! held through all stages and sub-steps; stages produce no records. Every force of every
+//! stage comes from [`crate::forces::evaluate`].
 
 use crate::data::Data;
-use crate::flow::{FlowField, SinusoidRotor};
-use crate::forces::{ContactState, DragLaw, ForceBreakdown};
-use crate::geometry::{WallCache, WallSample};
+use crate::flow::{Flow, FlowField, SinusoidRotor};
+use crate::forces::{ContactLaw, ForceBreakdown, ForceLaws, Law, Sample, evaluate, stage_total};
+use crate::geometry::{Anatomy, WallCache};
 use crate::math::{Real, Vec3};
-use crate::model::Model;
-use crate::obstacles::obstacle_force;
+use crate::spec::IntegratorSpec;
 
-/// The drag at velocity `v` \[m/s\] in fluid moving at `u` \[m/s\] at `p` \[m\] (eq. 9 and the
-/// Stokes term, with the model's wall factor).
-#[inline(always)]
-fn drag_force(model: &Model, u: Vec3, p: &Vec3, v: &Vec3) -> Vec3 {
-    if model.local_wall_factor {
-        let k = crate::flow::haberman_sayre(model.radius / model.flow.local_radius(p));
-        let law = &model.drag_unconfined;
-        DragLaw {
-            quadratic: law.quadratic * k,
-            linear: law.linear * k,
+/// What a step reads of the model: the laws, the vessel, the flow, the integrator.
+#[derive(Clone, Copy, Debug)]
+pub struct Physics<'a> {
+    /// Every force law's constants.
+    pub laws: &'a ForceLaws,
+    /// The vessel.
+    pub anatomy: &'a Anatomy,
+    /// The blood flow.
+    pub flow: &'a Flow,
+    /// The integrator's constants.
+    pub integrator: &'a Integrator,
+}
+
+/// The integrator's constants, compiled once per model.
+#[derive(Clone, Debug)]
+pub struct Integrator {
+    /// Logged step dt \[s\].
+    pub dt: Real,
+    /// The `[integrator]` settings.
+    settings: IntegratorSpec,
+    /// The sub-step rule's precomputed constants.
+    rule: SubstepRule,
+    /// The model's flow when it is the paper's uniform sinusoid (its stage velocities by
+    /// rotation, see [`SinusoidRotor`]).
+    rotor: Option<SinusoidRotor>,
+    /// The robot's mass m \[kg\].
+    mass: Real,
+    /// Exact wall distances within this reach of the robot's centre \[m\].
+    reach: Real,
+}
+
+impl Integrator {
+    /// The reach of the integrator's wall queries for a robot of radius `radius` \[m\]: exact
+    /// within two radii (contact and the strongest electrostatic pull); farther, a mesh may
+    /// answer from its cache (see `Anatomy::query_within`).
+    pub fn wall_reach(radius: Real) -> Real {
+        2.0 * radius
+    }
+
+    /// The constants for `settings` with the robot and contact law of `laws` in `flow`.
+    pub fn compile(settings: &IntegratorSpec, laws: &ForceLaws, flow: &Flow) -> Self {
+        let dt = settings.dt;
+        Self {
+            dt,
+            rule: SubstepRule::new(&laws.contact, laws.robot.mass, dt, settings),
+            rotor: SinusoidRotor::new(flow, dt),
+            settings: settings.clone(),
+            mass: laws.robot.mass,
+            reach: Self::wall_reach(laws.robot.radius),
         }
-        .force(&(v - u))
-    } else {
-        model.drag.force(&(v - u))
+    }
+
+    /// The `[integrator]` settings.
+    pub fn settings(&self) -> &IntegratorSpec {
+        &self.settings
     }
 }
 
-/// The total force at an RK4 stage \[N\]: `fixed` (magnetic + weight) plus drag,
-/// electrostatic and contact, without the breakdown.
+/// The local lumen radius the drag law reads at `p` \[m\] (NaN when it reads none).
 #[inline(always)]
-fn stage_force(
-    model: &Model,
-    fixed: &Vec3,
-    u: Vec3,
-    p: &Vec3,
-    v: &Vec3,
-    contact: &ContactState,
-    wall: &WallSample,
-) -> Vec3 {
-    let gap = wall.gap(model.radius);
-    let mut f = fixed + drag_force(model, u, p, v) + model.electrostatic.force(gap, &wall.normal);
-    if gap < 0.0 {
-        f += wall.normal * model.contact.magnitude(-gap, contact);
+fn lumen_radius(ph: &Physics, p: &Vec3) -> Real {
+    if ph.laws.drag.is_local() {
+        ph.flow.local_radius(p)
+    } else {
+        Real::NAN
     }
-    f
 }
 
 /// What every RK4 stage of a step shares.
 struct Stage<'a> {
-    /// Magnetic + weight \[N\].
+    /// The forces fixed through the step (magnetic + weight) \[N\].
     fixed: Vec3,
+    /// The applied gradient \[T/m\].
+    gradient: Vec3,
     /// 1/m \[1/kg\].
     inv_m: Real,
-    /// Exact wall distances within this reach \[m\].
-    reach: Real,
-    /// The obstacle model when bodies are near (else `None`).
-    obstacles: Option<&'a crate::obstacles::ObstacleModel>,
+    /// The obstacles near the robot this step.
+    near: &'a [crate::forces::NearObstacle],
     /// The logged step's start time \[s\].
     t_start: Real,
     /// The stage time \[s\].
     t: Real,
     /// The contact memory, frozen through the stages.
-    contact: ContactState,
+    contact: crate::forces::ContactState,
 }
 
-/// The acceleration \[m/s²\] at an RK4 stage state (`ps`, `vs`) at time `ts` \[s\], with the
+/// The acceleration \[m/s²\] at an RK4 stage state (`ps`, `vs`) at the stage's time, with the
 /// fluid velocity `u` if already known.
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn stage_acceleration(
-    model: &Model,
+    ph: &Physics,
     st: &Stage,
     ps: &Vec3,
     vs: &Vec3,
     u: Option<Vec3>,
     memo: &mut FluidMemo,
     cache: &mut WallCache,
-    near: &[crate::obstacles::NearObstacle],
 ) -> Vec3 {
-    let wall = model.anatomy.query_within(ps, st.reach, cache);
+    let wall = ph.anatomy.query_within(ps, ph.integrator.reach, cache);
     let u = match u {
         Some(u) => u,
-        None => memo.velocity(model, ps, st.t),
+        None => memo.velocity(ph.flow, ps, st.t),
     };
-    let mut f = stage_force(model, &st.fixed, u, ps, vs, &st.contact, &wall);
-    // Obstacles (none: `None`, one predictable branch).
-    if let Some(o) = st.obstacles {
-        f += obstacle_force(&o.law, near, ps, st.t - st.t_start);
-    }
-    f * st.inv_m
+    let s = Sample {
+        position: ps,
+        velocity: vs,
+        gradient: &st.gradient,
+        fluid_velocity: &u,
+        wall: &wall,
+        lumen_radius: lumen_radius(ph, ps),
+        contact: &st.contact,
+        obstacles: st.near,
+        obstacle_dt: st.t - st.t_start,
+    };
+    stage_total(ph.laws, &s, &st.fixed) * st.inv_m
 }
 
-/// Every force at one state, given the fluid velocity `u` \[m/s\] and the wall sample there.
+/// Every force at the state of `data`, sampling the wall exactly and the flow at `data.t`
+/// (what `Simulation::forward` stores): the wall sample and the lumen radius are kept in
+/// `data` for [`reevaluate`].
+pub fn forward(ph: &Physics, data: &mut Data) -> ForceBreakdown {
+    data.wall = ph.anatomy.query(&data.position, &mut data.wall_cache);
+    data.lumen_radius = lumen_radius(ph, &data.position);
+    let u = ph.flow.velocity(&data.position, data.t);
+    evaluate(ph.laws, &sample_of(data, &u, &data.gradient, 0.0))
+}
+
+/// Every force at the state of `data` from the environment sampled there last (the wall, the
+/// fluid velocity and the lumen radius of `data.forces`): no wall or flow query, e.g. after
+/// the obstacles near the robot changed.
+pub fn reevaluate(laws: &ForceLaws, data: &Data) -> ForceBreakdown {
+    evaluate(
+        laws,
+        &sample_of(data, &data.forces.fluid_velocity, &data.gradient, 0.0),
+    )
+}
+
+/// The sample of the state of `data` with the fluid velocity `u` \[m/s\] and the applied
+/// `gradient` \[T/m\], `obstacle_dt` \[s\] into the step.
 #[inline(always)]
-pub fn forces_at(
-    model: &Model,
-    u: Vec3,
-    p: &Vec3,
-    v: &Vec3,
-    gradient: &Vec3,
-    contact: &ContactState,
-    wall: &WallSample,
-) -> ForceBreakdown {
-    let gap = wall.gap(model.radius);
-    let magnetic = gradient * model.capacity;
-    let drag = drag_force(model, u, p, v);
-    let electrostatic = model.electrostatic.force(gap, &wall.normal);
-    let contact = if gap < 0.0 {
-        wall.normal * model.contact.magnitude(-gap, contact)
-    } else {
-        Vec3::zeros()
-    };
-    ForceBreakdown {
-        magnetic,
-        drag,
-        weight: model.weight,
-        electrostatic,
-        contact,
-        obstacle: Vec3::zeros(),
-        total: magnetic + drag + model.weight + electrostatic + contact,
+fn sample_of<'a>(data: &'a Data, u: &'a Vec3, gradient: &'a Vec3, obstacle_dt: Real) -> Sample<'a> {
+    Sample {
+        position: &data.position,
+        velocity: &data.velocity,
+        gradient,
         fluid_velocity: u,
-        gap,
-        normal: wall.normal,
+        wall: &data.wall,
+        lumen_radius: data.lumen_radius,
+        contact: &data.contact,
+        obstacles: &data.near_obstacles,
+        obstacle_dt,
     }
-}
-
-/// Every force at one state (queries the flow and the wall).
-pub fn evaluate(
-    model: &Model,
-    t: Real,
-    p: &Vec3,
-    v: &Vec3,
-    gradient: &Vec3,
-    contact: &ContactState,
-    cache: &mut WallCache,
-) -> ForceBreakdown {
-    let wall = model.anatomy.query(p, cache);
-    let u = model.flow.velocity(p, t);
-    forces_at(model, u, p, v, gradient, contact, &wall)
 }
 
 /// The fluid velocity, evaluated once per time instant when the flow is uniform in space
@@ -155,27 +178,26 @@ struct FluidMemo {
 }
 
 impl FluidMemo {
-    fn new(model: &Model) -> Self {
+    fn new(flow: &Flow) -> Self {
         Self {
-            uniform: model.flow.is_uniform(),
+            uniform: flow.is_uniform(),
             t_bits: u64::MAX,
             u: Vec3::zeros(),
         }
     }
 
     #[inline(always)]
-    fn velocity(&mut self, model: &Model, p: &Vec3, t: Real) -> Vec3 {
+    fn velocity(&mut self, flow: &Flow, p: &Vec3, t: Real) -> Vec3 {
         if !self.uniform {
-            return model.flow.velocity(p, t);
+            return flow.velocity(p, t);
         }
         if self.t_bits != t.to_bits() {
-            self.u = model.flow.velocity(p, t);
+            self.u = flow.velocity(p, t);
             self.t_bits = t.to_bits();
         }
         self.u
     }
 }
-
 /// Relative margin by which [`single_substep_suffices`] stays inside the full rule's
 /// one-sub-step region, so that rounding in its cube-root-free comparisons never changes the
 /// answer.
@@ -211,19 +233,18 @@ impl SubstepRule {
         }
     }
 
-    /// The rule's constants for `model`'s contact law, mass and integrator settings.
-    pub fn new(model: &Model) -> Self {
-        let law = &model.contact;
+    /// The rule's constants for the contact law `law`, the robot's mass `mass` \[kg\], the
+    /// step `dt` \[s\] and the integrator settings.
+    pub fn new(law: &ContactLaw, mass: Real, dt: Real, spec: &IntegratorSpec) -> Self {
         let k = law.stiffness;
-        let spec = &model.spec.integrator;
         let tight = 1.0 - FAST_MARGIN;
-        let s = spec.stability / model.dt;
-        let s_max = model.mass * s * s * tight;
+        let s = spec.stability / dt;
+        let s_max = mass * s * s * tight;
         let c = law.exponent * k / (1.0 - law.set_ratio).max(0.05);
         let q = s_max / c;
         Self {
             inv_k: 1.0 / k,
-            impact: 1.25 * model.mass / k,
+            impact: 1.25 * mass / k,
             s_max,
             q3: q * q * q * tight,
             floor_ok: 1e-9 <= q * q * tight,
@@ -241,7 +262,7 @@ impl SubstepRule {
 /// ([`SubstepRule::travel_scale`]) \[m\]. `false` means "compute it in full".
 #[inline(always)]
 fn single_substep_suffices(
-    model: &Model,
+    law: &ContactLaw,
     rule: &SubstepRule,
     data: &Data,
     d_now: Real,
@@ -259,7 +280,7 @@ fn single_substep_suffices(
         return false;
     }
     // ω dt ≤ stability  ⇔  stiffness ≤ m (stability / dt)².
-    if model.contact.stiffness_at(d_now, &data.contact) > rule.s_max {
+    if law.stiffness_at(d_now, &data.contact) > rule.s_max {
         return false;
     }
     // Unloading top c·sqrt(max(y^{2/3}, 1e-9)) ≤ s_max  ⇔  y ≤ q³ and 1e-9 ≤ q².
@@ -272,16 +293,16 @@ fn single_substep_suffices(
 }
 
 /// How many sub-steps the coming step needs (1 in free flight).
-pub fn substeps(model: &Model, rule: &SubstepRule, data: &Data) -> u32 {
+pub fn substeps(integrator: &Integrator, law: &ContactLaw, data: &Data) -> u32 {
+    let rule = &integrator.rule;
     let f = &data.forces;
-    let law = &model.contact;
     if law.stiffness <= 0.0 {
         return 1;
     }
-    let dt = model.dt;
-    let m = model.mass;
+    let dt = integrator.dt;
+    let m = integrator.mass;
     let v = &data.velocity;
-    let non_contact = f.total - f.contact;
+    let non_contact = f.total - f[Law::Contact];
     let reach = v.norm() * dt + non_contact.norm() / m * dt * dt;
     if f.gap > reach && data.contact.max_indentation <= 0.0 {
         return 1;
@@ -295,7 +316,7 @@ pub fn substeps(model: &Model, rule: &SubstepRule, data: &Data) -> u32 {
     let d_now = (-f.gap).max(0.0);
     // d_static = (F/K)^{2/3}; d_impact = X^{2/5}, X = 1.25 m v²/K, is the larger exactly when
     // X > (F/K)^{5/3} = (F/K)·d_static, so the power is taken only then (rarely: impacts).
-    let spec = &model.spec.integrator;
+    let spec = &integrator.settings;
     // Normal motion that changes an indentation: any while in contact, only the approach
     // before it (a robot leaving the wall needs no resolution).
     // The coarser in-contact bound holds while this step cannot reach the force's zero
@@ -305,7 +326,7 @@ pub fn substeps(model: &Model, rule: &SubstepRule, data: &Data) -> u32 {
     let coarse = d_now > 0.0 && d_now - d_release > 2.0 * vn.abs() * dt;
     let vn2 = approach * approach;
     let travel = normal_speed * dt * rule.travel_scale(coarse);
-    if single_substep_suffices(model, rule, data, d_now, vn2, push, travel) {
+    if single_substep_suffices(law, rule, data, d_now, vn2, push, travel) {
         return 1;
     }
     let resolution = if coarse {
@@ -334,53 +355,28 @@ pub fn substeps(model: &Model, rule: &SubstepRule, data: &Data) -> u32 {
     n_stab.max(n_res).clamp(1.0, spec.max_substeps as Real) as u32
 }
 
-/// What the integrator derives from a model once; a simulation keeps it beside its model.
-#[derive(Clone, Debug)]
-pub struct Prepared {
-    /// The model's flow when it is the paper's uniform sinusoid (its stage velocities by
-    /// rotation, see [`SinusoidRotor`]).
-    pub rotor: Option<SinusoidRotor>,
-    /// The sub-step rule's constants.
-    pub rule: SubstepRule,
-}
-
-impl Prepared {
-    /// Derives the integrator's constants from `model` (rebuild after changing the model).
-    pub fn new(model: &Model) -> Self {
-        Self {
-            rotor: SinusoidRotor::new(&model.flow, model.dt),
-            rule: SubstepRule::new(model),
-        }
-    }
-}
-
 /// Advances `data` by one logged step with the applied `gradient` held, leaving
 /// `data.forces` evaluated at the new state. Returns the number of sub-steps.
-/// `prepared`: [`Prepared::new`] of this model.
-pub fn advance(model: &Model, data: &mut Data, gradient: &Vec3, prepared: &Prepared) -> u32 {
-    let rotor = prepared.rotor.as_ref();
-    let n = substeps(model, &prepared.rule, data);
-    let h = model.dt / n as Real;
+pub fn advance(ph: &Physics, data: &mut Data, gradient: &Vec3) -> u32 {
+    let (laws, integ) = (ph.laws, ph.integrator);
+    let rotor = integ.rotor.as_ref();
+    let n = substeps(integ, &laws.contact, data);
+    let h = integ.dt / n as Real;
     let t0 = data.t;
     // k1 of the first sub-step: the stored evaluation with the new action's magnetic force.
-    let mut k1 = data.forces.total - data.forces.magnetic + gradient * model.capacity;
-    let inv_m = 1.0 / model.mass;
-    let mut memo = FluidMemo::new(model);
+    let mut k1 = data.forces.total - data.forces[Law::Magnetic] + laws.fixed(Law::Magnetic, gradient);
+    let inv_m = 1.0 / integ.mass;
+    let mut memo = FluidMemo::new(ph.flow);
     // The paper's uniform sinusoid in free flight: the stage velocities by rotation.
     let staged = match (rotor, n) {
         (Some(r), 1) => Some(r.step_velocities(data.step, &mut data.flow_phase)),
         _ => None,
     };
-    // Exact wall distances within two robot radii (contact and the strongest electrostatic
-    // pull); farther, a mesh may answer from its cache (see `Anatomy::query_within`).
-    let reach = 2.0 * model.radius;
-    let t_end = (data.step + 1) as Real * model.dt;
+    let reach = integ.reach;
+    let radius = laws.robot.radius;
+    let t_end = (data.step + 1) as Real * integ.dt;
     // The forces that stay fixed through the step: magnetic (the action is held) and weight.
-    let fixed = gradient * model.capacity + model.weight;
-    let obstacles = model
-        .obstacles
-        .as_deref()
-        .filter(|_| !data.near_obstacles.is_empty());
+    let fixed = laws.fixed_sum(gradient);
     for i in 0..n {
         let t = t0 + i as Real * h;
         let t_next = if i + 1 == n {
@@ -395,9 +391,9 @@ pub fn advance(model: &Model, data: &mut Data, gradient: &Vec3, prepared: &Prepa
         let u_end = staged.map(|(_, u)| u);
         let mut st = Stage {
             fixed,
+            gradient: *gradient,
             inv_m,
-            reach,
-            obstacles,
+            near: &data.near_obstacles,
             t_start: t0,
             t: t + half,
             contact: data.contact,
@@ -405,45 +401,28 @@ pub fn advance(model: &Model, data: &mut Data, gradient: &Vec3, prepared: &Prepa
         let (p, v) = (data.position, data.velocity);
         let a1 = k1 * inv_m;
         let (p2, v2) = (p + v * half, v + a1 * half);
-        let near = &data.near_obstacles;
         let cache = &mut data.wall_cache;
-        let a2 = stage_acceleration(model, &st, &p2, &v2, u_half, &mut memo, cache, near);
+        let a2 = stage_acceleration(ph, &st, &p2, &v2, u_half, &mut memo, cache);
         let (p3, v3) = (p + v2 * half, v + a2 * half);
-        let a3 = stage_acceleration(model, &st, &p3, &v3, u_half, &mut memo, cache, near);
+        let a3 = stage_acceleration(ph, &st, &p3, &v3, u_half, &mut memo, cache);
         let (p4, v4) = (p + v3 * h, v + a3 * h);
         st.t = t_next;
-        let a4 = stage_acceleration(model, &st, &p4, &v4, u_end, &mut memo, cache, near);
+        let a4 = stage_acceleration(ph, &st, &p4, &v4, u_end, &mut memo, cache);
         let w = h / 6.0;
         data.position = p + (v + (v2 + v3) * 2.0 + v4) * w;
         data.velocity = v + (a1 + (a2 + a3) * 2.0 + a4) * w;
         // Commit the contact memory at the new state, then evaluate there (k1 of the next
         // sub-step, and the breakdown of the record after the last).
-        let wall = model
+        data.wall = ph
             .anatomy
             .query_within(&data.position, reach, &mut data.wall_cache);
-        model
-            .contact
-            .commit(-wall.gap(model.radius), &mut data.contact);
+        laws.contact.commit(-data.wall.gap(radius), &mut data.contact);
         let u = match staged {
             Some((_, u_end)) => u_end,
-            None => memo.velocity(model, &data.position, t_next),
+            None => memo.velocity(ph.flow, &data.position, t_next),
         };
-        data.forces = forces_at(
-            model,
-            u,
-            &data.position,
-            &data.velocity,
-            gradient,
-            &data.contact,
-            &wall,
-        );
-        if !data.near_obstacles.is_empty()
-            && let Some(o) = &model.obstacles
-        {
-            let f = obstacle_force(&o.law, &data.near_obstacles, &data.position, t_next - t0);
-            data.forces.obstacle = f;
-            data.forces.total += f;
-        }
+        data.lumen_radius = lumen_radius(ph, &data.position);
+        data.forces = evaluate(laws, &sample_of(data, &u, gradient, t_next - t0));
         k1 = data.forces.total;
     }
     data.forces_valid = true;

@@ -17,6 +17,7 @@
 //! assert!((out.t - 2e-4).abs() < 1e-18);
 //! ```
 
+pub mod actuation;
 pub mod batch;
 pub mod control;
 pub mod data;

@@ -2,16 +2,17 @@
 
 use std::sync::Arc;
 
-use crate::control::Observation;
+use crate::actuation::Action;
 use crate::data::Data;
 use crate::error::{SpecError, StepError};
-use crate::forces::{ContactState, ForceBreakdown};
+use crate::forces::{ContactState, ForceBreakdown, Law};
 use crate::geometry::WallCache;
-use crate::integrate::{self, Prepared};
+use crate::integrate;
 use crate::math::{Real, Vec3, is_finite};
 use crate::model::Model;
-use crate::obstacles::{ObstacleState, ObstacleWorld, obstacle_force};
+use crate::obstacles::{ObstacleState, ObstacleWorld};
 use crate::spec::Spec;
+use crate::task::{Observation, Transition};
 
 /// Speeds above this are a blow-up, not physics \[m/s\].
 const MAX_SPEED: Real = 1e3;
@@ -60,10 +61,6 @@ pub struct Simulation {
     obstacles: Option<ObstacleWorld>,
     /// The outcome of the last step (written in place: no copy per step).
     last: StepOutcome,
-    /// The integrator's constants derived from the model (its flow rotor, the sub-step
-    /// rule), built once here so that a caller replacing parts of the model before building
-    /// the simulation gets the right ones.
-    prepared: Prepared,
 }
 
 impl Simulation {
@@ -78,7 +75,6 @@ impl Simulation {
             data: Data::default(),
             obstacles: None,
             last: StepOutcome::default(),
-            prepared: Prepared::new(&model),
             model,
         };
         sim.reset(0);
@@ -113,7 +109,7 @@ impl Simulation {
         let target = m.target_for(seed);
         self.data = Data {
             position: start,
-            velocity: m.start_velocity,
+            velocity: m.task().start_velocity,
             seed,
             start,
             target,
@@ -122,12 +118,11 @@ impl Simulation {
             contact: ContactState::default(),
             ..Data::default()
         };
-        self.data.gradient = m.applied_gradient(&Vec3::zeros());
+        self.data.gradient = m.coils().apply(&Action::default());
         self.data.nearest_obstacle = Real::INFINITY;
         self.obstacles = m
-            .obstacles
-            .as_ref()
-            .map(|o| ObstacleWorld::new(o.clone(), seed, &m.flow, 0.0, &start));
+            .obstacles()
+            .map(|o| ObstacleWorld::new(o.clone(), seed, m.flow(), 0.0, &start));
         self.forward();
         self.observation()
     }
@@ -136,21 +131,10 @@ impl Simulation {
     /// `mj_forward`), stores the breakdown in `data.forces` and returns it.
     pub fn forward(&mut self) -> ForceBreakdown {
         let d = &mut self.data;
-        d.forces = integrate::evaluate(
-            &self.model,
-            d.t,
-            &d.position,
-            &d.velocity,
-            &d.gradient,
-            &d.contact,
-            &mut d.wall_cache,
-        );
-        if let (Some(w), Some(o)) = (&self.obstacles, &self.model.obstacles) {
+        if let Some(w) = &self.obstacles {
             d.nearest_obstacle = w.near(d.t, &d.position, &d.velocity, 0.0, &mut d.near_obstacles);
-            let f = obstacle_force(&o.law, &d.near_obstacles, &d.position, 0.0);
-            d.forces.obstacle = f;
-            d.forces.total += f;
         }
+        d.forces = integrate::forward(&self.model.physics(), d);
         d.forces_valid = true;
         d.forces
     }
@@ -185,6 +169,7 @@ impl Simulation {
             position: d.position,
             velocity: d.velocity,
             fluid_velocity: d.forces.fluid_velocity,
+            gradient: d.gradient,
             target: d.target,
             d_target: d.d_target,
             gap: d.forces.gap,
@@ -198,39 +183,13 @@ impl Simulation {
         self.data.terminated || self.data.truncated
     }
 
-    /// Advances one logged step of `dt` with the commanded gradient `command` \[T/m\] held
-    /// (the levitation gradient is added if on, then each component saturated).
-    pub fn step(&mut self, command: Vec3) -> Result<StepOutcome, StepError> {
-        self.step_ref(command).copied()
-    }
-
-    /// Like [`Simulation::step`], returning the outcome by reference (what the episode loop
-    /// uses: no copy of the record per step).
-    pub fn step_ref(&mut self, command: Vec3) -> Result<&StepOutcome, StepError> {
-        let applied = self.model.applied_gradient(&command);
-        self.step_with(command, applied)?;
-        Ok(&self.last)
-    }
-
-    /// Like [`Simulation::step`], but `gradient` \[T/m\] is the applied gradient itself
-    /// (only saturated; no levitation added), e.g. to replay a recorded dataset exactly.
-    pub fn step_applied(&mut self, gradient: Vec3) -> Result<StepOutcome, StepError> {
-        self.step_applied_ref(gradient).copied()
-    }
-
-    /// Like [`Simulation::step_applied`], returning the outcome by reference.
-    pub fn step_applied_ref(&mut self, gradient: Vec3) -> Result<&StepOutcome, StepError> {
-        let applied = crate::forces::saturate(&gradient, self.model.max_gradient);
-        self.step_with(gradient, applied)?;
-        Ok(&self.last)
-    }
-
-    /// The outcome of the last step (all zero before the first).
-    pub fn last_outcome(&self) -> &StepOutcome {
-        &self.last
-    }
-
-    fn step_with(&mut self, command: Vec3, gradient: Vec3) -> Result<(), StepError> {
+    /// Advances one logged step of `dt` with `action` held through it: a commanded gradient
+    /// (a bare [`Vec3`] \[T/m\]: the levitation gradient is added if on, then each component
+    /// saturated) or [`Action::Applied`] (only saturated, e.g. to replay a recorded dataset
+    /// exactly). Returns the step's outcome, also kept as [`Simulation::last_outcome`].
+    pub fn step(&mut self, action: impl Into<Action>) -> Result<&StepOutcome, StepError> {
+        let action = action.into();
+        let command = action.gradient();
         if self.done() {
             return Err(StepError::EpisodeOver);
         }
@@ -241,24 +200,23 @@ impl Simulation {
             return Err(self.failure(format!("non-finite action {:?}", command.as_slice())));
         }
         let m = &*self.model;
+        let gradient = m.coils().apply(&action);
         let d = &mut self.data;
         let before = (d.position, d.velocity, d.t);
-        if let (Some(w), Some(o)) = (&mut self.obstacles, &m.obstacles) {
+        if let (Some(w), Some(o)) = (&mut self.obstacles, m.obstacles()) {
             // Rapier steps at the start of its interval, so the robot sees the bodies move
             // linearly through it (docs/obstacles.md).
             if d.step.is_multiple_of(o.spec.rapier_every as u64) {
-                w.step(&m.flow, d.t + o.rapier_dt, &d.position, &d.velocity);
+                w.step(m.flow(), d.t + o.rapier_dt, &d.position, &d.velocity);
             }
-            w.near(d.t, &d.position, &d.velocity, m.dt, &mut d.near_obstacles);
-            let f = obstacle_force(&o.law, &d.near_obstacles, &d.position, 0.0);
-            d.forces.total += f - d.forces.obstacle;
-            d.forces.obstacle = f;
+            w.near(d.t, &d.position, &d.velocity, m.dt(), &mut d.near_obstacles);
+            d.forces = integrate::reevaluate(m.laws(), d);
         }
-        let substeps = integrate::advance(m, d, &gradient, &self.prepared);
+        let substeps = integrate::advance(&m.physics(), d, &gradient);
         d.command = command;
         d.gradient = gradient;
         d.step += 1;
-        d.t = d.step as Real * m.dt;
+        d.t = d.step as Real * m.dt();
         d.substeps = substeps;
         d.total_substeps += substeps as u64;
         // One test for NaN or ±inf in any of the six components (they propagate into the sum;
@@ -273,14 +231,13 @@ impl Simulation {
             );
             return Err(Self::failure_at(d, before, what));
         }
-        if d.forces.gap < -m.radius {
+        if d.forces.gap < -m.radius() {
             let what = format!(
                 "the robot's centre went through the wall (gap {} m)",
                 d.forces.gap
             );
             return Err(Self::failure_at(d, before, what));
         }
-        // Reward, eq. 26.
         let d_prev = d.d_target;
         let d_now = (d.position - d.target).norm();
         // The wall contact force is the zero vector off the wall.
@@ -289,27 +246,31 @@ impl Simulation {
         } else {
             0.0
         };
-        let (mut reward, reached) =
-            crate::mdp::reward(&m.spec.reward, d_prev, d_now, f_contact, m.target_radius);
+        let f_obstacle = self.obstacles.as_ref().map(|_| d.forces[Law::Obstacle].norm());
+        let judged = m.task().judge(&Transition {
+            d_prev,
+            d_now,
+            contact_force: f_contact,
+            obstacle_force: f_obstacle,
+            outside: m.anatomy().exited(&d.position),
+            steps: d.step,
+        });
         if let Some(w) = &self.obstacles {
-            let f_obstacle = d.forces.obstacle.norm();
-            reward -= m.spec.reward.obstacle_contact * f_obstacle;
-            if f_obstacle > 0.0 {
+            if f_obstacle.is_some_and(|f| f > 0.0) {
                 d.obstacle_contact_steps += 1;
             }
             d.nearest_obstacle = w.near(d.t, &d.position, &d.velocity, 0.0, &mut d.near_obstacles);
         }
-        let exited = m.anatomy.exited(&d.position);
         d.d_target = d_now;
-        d.terminated = reached;
-        d.exited = exited && !reached;
-        d.truncated = !reached && (exited || d.step >= m.max_steps);
+        d.terminated = judged.terminated;
+        d.exited = judged.exited;
+        d.truncated = judged.truncated;
         if f_contact > 0.0 {
             d.contact_steps += 1;
         }
         d.max_contact_force = d.max_contact_force.max(f_contact);
-        d.total_reward += reward;
-        if reached {
+        d.total_reward += judged.reward;
+        if judged.terminated {
             d.time_to_target = Some(d.t);
         }
         // Field by field: written in place, no temporary record copied over.
@@ -320,7 +281,7 @@ impl Simulation {
         o.velocity = d.velocity;
         o.gradient = gradient;
         o.command = command;
-        o.reward = reward;
+        o.reward = judged.reward;
         o.d_target_prev = d_prev;
         o.d_target = d_now;
         o.terminated = d.terminated;
@@ -329,7 +290,12 @@ impl Simulation {
         o.forces = d.forces;
         o.substeps = substeps;
         o.nearest_obstacle = d.nearest_obstacle;
-        Ok(())
+        Ok(&self.last)
+    }
+
+    /// The outcome of the last step (all zero before the first).
+    pub fn last_outcome(&self) -> &StepOutcome {
+        &self.last
     }
 
     fn failure(&self, what: String) -> StepError {

@@ -13,7 +13,6 @@ use crate::error::SpecError;
 use crate::flow::FlowSpec;
 use crate::geometry::AnatomySpec;
 use crate::obstacles::ObstacleSpec;
-use crate::task::PointSpec;
 
 /// The complete description of one simulation (everything `endonav params` prints).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -298,6 +297,29 @@ impl Default for IntegratorSpec {
         }
     }
 }
+
+/// A point in the spec: `[x, y, z]` \[m\], `"auto"` or `"random"`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum PointSpec {
+    /// A fixed point \[m\].
+    At([f64; 3]),
+    /// A keyword.
+    Named(PointKeyword),
+}
+
+/// Point keywords.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PointKeyword {
+    /// The anatomy's default: for a start 2 % along the inlet branch; for a target 90 % along
+    /// the longest root-to-outlet path (the paper's tube: x = 0.01 m and x = 0.45 m on the axis).
+    Auto,
+    /// A point on the centerline drawn from the episode seed (uniform in arc length, at least
+    /// `task.random_margin` from the branch ends).
+    Random,
+}
+
 
 /// The episode: where the robot starts, where it should go, how long it may take.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

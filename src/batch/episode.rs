@@ -63,7 +63,7 @@ pub fn write_episode(
     std::fs::create_dir_all(dir)?;
     AtomicFile::write_all_unsynced(&dir.join("spec.toml"), spec_toml.as_bytes())?;
     let mut controller = model
-        .spec
+        .spec()
         .controller
         .build_shared(&model)
         .map_err(std::io::Error::other)?;

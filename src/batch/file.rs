@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::batch::BatchError;
-use crate::control::Scenario;
+use crate::task::Scenario;
 
 /// Mesh file extensions a bare anatomy string is taken as a path for.
 const MESH_EXTENSIONS: &[&str] = &["stl", "obj", "ply", "vtp", "vtk"];
@@ -349,7 +349,7 @@ fn controller_name(origin: &str, _dir: &Path, key: &str, name: &str) -> Result<E
 
 fn scenario_layer(origin: &str, key: &str, name: &str) -> Result<(String, String), BatchError> {
     let s = Scenario::find(name).ok_or_else(|| {
-        let names: Vec<_> = crate::control::SCENARIOS.iter().map(|s| s.name).collect();
+        let names: Vec<_> = crate::task::SCENARIOS.iter().map(|s| s.name).collect();
         BatchError::invalid(
             origin,
             format!(

@@ -3,7 +3,7 @@
 use std::time::Instant;
 
 use endonav::Simulation;
-use endonav::control::SCENARIOS;
+use endonav::task::SCENARIOS;
 use endonav::mdp::{DatasetWriter, RecordSink, run_episode};
 
 use crate::cli::run::resolve_spec;
@@ -32,7 +32,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         }
         let spec = resolve_spec(Some(s.name), None, &[])?;
         let mut sim = Simulation::new(&spec)?;
-        let dt = sim.model().dt;
+        let dt = sim.model().dt();
         let bare = measure(&mut sim, &spec, args.seconds, || Ok(Box::new(())))?;
         // A new file per episode, as `run` and `batch` write them (re-truncating one file
         // would time the file system freeing its blocks instead); removed after each scenario.

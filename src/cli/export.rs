@@ -2,7 +2,8 @@
 
 use std::path::PathBuf;
 
-use endonav::export::{ExportError, OBS_DIM, export_npz};
+use endonav::export::{ExportError, export_npz};
+use endonav::task::OBS_DIM;
 
 use crate::cli::BadInput;
 

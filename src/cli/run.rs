@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use anyhow::Context;
-use endonav::control::Scenario;
+use endonav::task::Scenario;
 use endonav::mdp::{RunOptions, Summary, write_run};
 use endonav::{Model, Spec};
 
@@ -86,7 +86,7 @@ pub fn resolve_spec_layers(
         .collect();
     if let Some(name) = scenario {
         let s = Scenario::find(name).ok_or_else(|| {
-            let names: Vec<_> = endonav::control::SCENARIOS.iter().map(|s| s.name).collect();
+            let names: Vec<_> = endonav::task::SCENARIOS.iter().map(|s| s.name).collect();
             BadInput(format!(
                 "unknown scenario `{name}` (known: {})",
                 names.join(", ")

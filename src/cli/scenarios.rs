@@ -1,6 +1,6 @@
 //! `endonav scenarios`.
 
-use endonav::control::SCENARIOS;
+use endonav::task::SCENARIOS;
 use std::io::Write;
 
 /// One line per preset: name and what it shows.

@@ -14,11 +14,13 @@
 //!    laws), plus m (v_des − v)/τ feedback; divided by τ_m V M_sat into a gradient, with the
 //!    levitation gradient subtracted when the toggle is on (the simulator adds it back).
 
-use crate::control::{Controller, Observation, Route};
+use crate::actuation::Action;
+use crate::control::{Controller, Route};
 use crate::forces::{DragLaw, ElectrostaticLaw};
 use crate::geometry::centerline::CenterlineGraph;
 use crate::math::{Real, Vec3};
 use crate::model::Model;
+use crate::task::Observation;
 
 /// Autopilot parameters (`[controller]` keys of the same names).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -53,15 +55,15 @@ impl Autopilot {
     pub fn new(model: &Model, params: AutopilotParams) -> Self {
         Self {
             params,
-            graph: model.anatomy.centerline().clone(),
+            graph: model.anatomy().centerline().clone(),
             route: None,
-            mass: model.mass,
-            radius: model.radius,
-            capacity: model.capacity,
-            weight: model.weight,
-            drag: model.drag,
-            electrostatic: model.electrostatic,
-            levitation: model.levitation_gradient,
+            mass: model.robot().mass,
+            radius: model.radius(),
+            capacity: model.laws().capacity,
+            weight: model.laws().weight,
+            drag: *model.laws().drag.nominal(),
+            electrostatic: model.laws().electrostatic,
+            levitation: model.coils().levitation_gradient,
         }
     }
 
@@ -100,8 +102,9 @@ impl Autopilot {
     }
 }
 
-impl Controller for Autopilot {
-    fn act(&mut self, obs: &Observation) -> Vec3 {
+impl Autopilot {
+    /// The commanded gradient for this observation \[T/m\].
+    pub fn command(&mut self, obs: &Observation) -> Vec3 {
         let v_des = self.desired_velocity(obs);
         let drag = self.drag.force(&(v_des - obs.fluid_velocity));
         let electrostatic = self.electrostatic.force(obs.gap, &obs.wall_normal);
@@ -113,6 +116,12 @@ impl Controller for Autopilot {
         let mut g = force / self.capacity;
         g.z -= self.levitation;
         g
+    }
+}
+
+impl Controller for Autopilot {
+    fn act(&mut self, obs: &Observation) -> Action {
+        Action::Commanded(self.command(obs))
     }
 
     fn reset(&mut self, _seed: u64) {

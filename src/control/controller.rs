@@ -1,53 +1,26 @@
 //! The controller interface: called once per step, its action held through all RK4 stages.
 
-use crate::math::{Real, Vec3};
+use crate::actuation::Action;
+use crate::math::Vec3;
+use crate::task::Observation;
 
-/// What a controller sees at the start of a step.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Observation {
-    /// Simulation time \[s\].
-    pub t: Real,
-    /// Step index of the next step (0 after reset).
-    pub step: u64,
-    /// Robot centre \[m\].
-    pub position: Vec3,
-    /// Robot velocity \[m/s\].
-    pub velocity: Vec3,
-    /// Fluid velocity at the robot \[m/s\].
-    pub fluid_velocity: Vec3,
-    /// The target point \[m\].
-    pub target: Vec3,
-    /// Distance from the centre to the target \[m\].
-    pub d_target: Real,
-    /// Gap δ between the robot's surface and the nearest wall \[m\] (negative: indentation).
-    pub gap: Real,
-    /// Unit wall normal at the nearest wall point, into the lumen \[-\].
-    pub wall_normal: Vec3,
-    /// Magnitude of the contact force \[N\].
-    pub contact_force: Real,
-}
-
-/// A policy: an observation in, a commanded gradient (∇B_x, ∇B_y, ∇B_z) \[T/m\] out.
+/// A policy: an observation in, an action out — usually a commanded gradient
+/// (∇B_x, ∇B_y, ∇B_z) \[T/m\] (`Action::Commanded`, or a bare [`Vec3`] `.into()` it).
 ///
-/// The simulator adds the levitation gradient (if on) and saturates each component at the
-/// coil limit; the controller need not.
+/// The simulator adds the levitation gradient (if on) to a commanded gradient and saturates
+/// each component at the coil limit; the controller need not. A replay of recorded gradients
+/// returns `Action::Applied`.
 pub trait Controller: Send {
-    /// The gradient to hold through the coming step \[T/m\].
-    fn act(&mut self, obs: &Observation) -> Vec3;
+    /// The action to hold through the coming step.
+    fn act(&mut self, obs: &Observation) -> Action;
 
     /// Called at the start of each episode with its seed; stateless controllers ignore it.
     fn reset(&mut self, _seed: u64) {}
-
-    /// Whether `act` returns the applied gradient itself (no levitation added), as a replay
-    /// of recorded gradients does.
-    fn applies_gradient_directly(&self) -> bool {
-        false
-    }
 }
 
 /// The zero controller: no gradient.
 impl Controller for () {
-    fn act(&mut self, _obs: &Observation) -> Vec3 {
-        Vec3::zeros()
+    fn act(&mut self, _obs: &Observation) -> Action {
+        Action::Commanded(Vec3::zeros())
     }
 }

@@ -1,5 +1,5 @@
-//! Who chooses the magnetic gradients: the `Controller` trait, scripted schedules and the
-//! paper's five scenario presets (Fig. 2), the centerline autopilot, its noisy variant, random
+//! Who chooses the magnetic gradients: the `Controller` trait, scripted schedules (the
+//! paper's scenario presets are in `crate::task`), the centerline autopilot, its noisy variant, random
 //! gradients, replay of a recorded dataset, and ONNX policies (feature `onnx`).
 
 mod autopilot;
@@ -7,7 +7,6 @@ mod controller;
 mod noisy;
 #[cfg(feature = "onnx")]
 mod onnx;
-mod presets;
 mod random;
 mod replay;
 mod route;
@@ -15,11 +14,10 @@ mod scripted;
 mod spec;
 
 pub use autopilot::{Autopilot, AutopilotParams};
-pub use controller::{Controller, Observation};
+pub use controller::Controller;
 pub use noisy::{NoiseKind, Noisy};
 #[cfg(feature = "onnx")]
 pub use onnx::OnnxPolicy;
-pub use presets::{SCENARIOS, Scenario};
 pub use random::RandomGradients;
 pub use replay::Replay;
 pub use route::Route;

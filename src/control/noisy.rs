@@ -4,7 +4,9 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 
-use crate::control::{Autopilot, Controller, Observation};
+use crate::actuation::Action;
+use crate::control::{Autopilot, Controller};
+use crate::task::Observation;
 use crate::math::{Real, Vec3};
 
 /// The kind of noise.
@@ -50,8 +52,8 @@ impl Noisy {
 }
 
 impl Controller for Noisy {
-    fn act(&mut self, obs: &Observation) -> Vec3 {
-        let clean = self.inner.act(obs);
+    fn act(&mut self, obs: &Observation) -> Action {
+        let clean = self.inner.command(obs);
         let n = self.normal3();
         let noise = match self.kind {
             NoiseKind::Gaussian => n * self.std,
@@ -62,7 +64,7 @@ impl Controller for Noisy {
                 self.state
             }
         };
-        clean + noise
+        Action::Commanded(clean + noise)
     }
 
     fn reset(&mut self, seed: u64) {

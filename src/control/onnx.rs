@@ -1,7 +1,7 @@
 //! `onnx`: a policy exported to ONNX (e.g. trained offline on our datasets), run by tract.
 //!
 //! The policy sees exactly the observation vector of the `.npz` export and the Python
-//! environment ([`crate::export::observation`], `docs/python.md`), as a float32 tensor of
+//! environment ([`crate::task::Observation::vector`], `docs/python.md`), as a float32 tensor of
 //! shape `[1, OBS_DIM]`, and returns the commanded gradient (∇B_x, ∇B_y, ∇B_z) \[T/m\] as its
 //! first output, of 3 values (shape `[1, 3]` or `[3]`). The simulator then adds the levitation
 //! gradient (if on) and saturates at the coil limit, as for every controller.
@@ -11,9 +11,10 @@ use std::sync::Arc;
 
 use tract_onnx::prelude::*;
 
-use crate::control::{Controller, Observation};
+use crate::actuation::Action;
+use crate::control::Controller;
 use crate::error::SpecError;
-use crate::export::{OBS_DIM, observation};
+use crate::task::{OBS_DIM, Observation};
 use crate::math::Vec3;
 use crate::model::Model;
 
@@ -24,8 +25,6 @@ pub struct OnnxPolicy {
     plan: Plan,
     model: Arc<Model>,
     path: PathBuf,
-    /// The applied gradient of the previous step \[T/m\] (part of the observation).
-    prev_gradient: Vec3,
     input: Vec<f32>,
 }
 
@@ -56,7 +55,6 @@ impl OnnxPolicy {
             .map_err(|e| bad(format!("not a usable ONNX policy: {e:#}")))?;
         let p = Self {
             plan,
-            prev_gradient: model.applied_gradient(&Vec3::zeros()),
             model,
             path: path.to_path_buf(),
             input: vec![0.0; OBS_DIM],
@@ -93,25 +91,14 @@ impl OnnxPolicy {
         Ok([v[0] as f64, v[1] as f64, v[2] as f64])
     }
 
-    /// The observation the policy sees for `obs` (as the environment computes it).
+    /// The observation vector the policy sees for `obs` (as the environment computes it).
     pub fn features(&self, obs: &Observation) -> [f64; OBS_DIM] {
-        observation(
-            &self.model,
-            obs.t,
-            &obs.position,
-            &obs.velocity,
-            obs.fluid_velocity.norm(),
-            &self.prev_gradient,
-            &obs.target,
-        )
+        obs.vector(self.model.anatomy())
     }
 }
 
 impl Controller for OnnxPolicy {
-    fn act(&mut self, obs: &Observation) -> Vec3 {
-        if obs.step == 0 {
-            self.prev_gradient = self.model.applied_gradient(&Vec3::zeros());
-        }
+    fn act(&mut self, obs: &Observation) -> Action {
         let f = self.features(obs);
         for (dst, src) in self.input.iter_mut().zip(f) {
             *dst = src as f32;
@@ -122,12 +109,7 @@ impl Controller for OnnxPolicy {
             Ok(g) => Vec3::new(g[0], g[1], g[2]),
             Err(_) => Vec3::repeat(f64::NAN),
         };
-        self.prev_gradient = self.model.applied_gradient(&g);
-        g
-    }
-
-    fn reset(&mut self, _seed: u64) {
-        self.prev_gradient = self.model.applied_gradient(&Vec3::zeros());
+        Action::Commanded(g)
     }
 }
 

@@ -3,7 +3,9 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::control::{Controller, Observation};
+use crate::actuation::Action;
+use crate::control::Controller;
+use crate::task::Observation;
 use crate::math::{Real, Vec3};
 
 /// Each component uniform in [−`max`, `max`] \[T/m\], redrawn every `hold` \[s\].
@@ -30,14 +32,14 @@ impl RandomGradients {
 }
 
 impl Controller for RandomGradients {
-    fn act(&mut self, obs: &Observation) -> Vec3 {
+    fn act(&mut self, obs: &Observation) -> Action {
         if obs.t >= self.next_change {
             let m = self.max;
             let mut draw = || self.rng.random_range(-m..=m);
             self.current = Vec3::new(draw(), draw(), draw());
             self.next_change = obs.t + self.hold;
         }
-        self.current
+        Action::Commanded(self.current)
     }
 
     fn reset(&mut self, seed: u64) {

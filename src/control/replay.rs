@@ -2,7 +2,9 @@
 
 use std::path::Path;
 
-use crate::control::{Controller, Observation};
+use crate::actuation::Action;
+use crate::control::Controller;
+use crate::task::Observation;
 use crate::error::SpecError;
 use crate::math::Vec3;
 
@@ -51,14 +53,13 @@ impl Replay {
 }
 
 impl Controller for Replay {
-    fn act(&mut self, obs: &Observation) -> Vec3 {
-        self.actions
-            .get(obs.step as usize)
-            .copied()
-            .unwrap_or_else(Vec3::zeros)
-    }
-
-    fn applies_gradient_directly(&self) -> bool {
-        true
+    /// The recorded applied gradient of this step (zero past the recording's end).
+    fn act(&mut self, obs: &Observation) -> Action {
+        Action::Applied(
+            self.actions
+                .get(obs.step as usize)
+                .copied()
+                .unwrap_or_else(Vec3::zeros),
+        )
     }
 }

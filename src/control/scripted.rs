@@ -1,6 +1,8 @@
 //! Scripted, piecewise-constant gradient schedules.
 
-use crate::control::{Controller, Observation};
+use crate::actuation::Action;
+use crate::control::Controller;
+use crate::task::Observation;
 use crate::math::{Real, Vec3};
 
 /// Holds `gradient[i]` from `times[i]` until the next time \[s\], \[T/m\].
@@ -33,7 +35,7 @@ impl Scripted {
 }
 
 impl Controller for Scripted {
-    fn act(&mut self, obs: &Observation) -> Vec3 {
+    fn act(&mut self, obs: &Observation) -> Action {
         // Time only moves forward within an episode: advance a cursor instead of searching.
         if self.cursor > 0 && obs.t < self.segments[self.cursor - 1].0 {
             self.cursor = 0;
@@ -41,11 +43,11 @@ impl Controller for Scripted {
         while self.cursor < self.segments.len() && self.segments[self.cursor].0 <= obs.t {
             self.cursor += 1;
         }
-        if self.cursor == 0 {
+        Action::Commanded(if self.cursor == 0 {
             Vec3::zeros()
         } else {
             self.segments[self.cursor - 1].1
-        }
+        })
     }
 
     fn reset(&mut self, _seed: u64) {

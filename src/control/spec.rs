@@ -165,7 +165,7 @@ impl ControllerSpec {
                 self.noise,
                 self.noise_std,
                 self.noise_theta,
-                model.dt,
+                model.dt(),
             )),
             ControllerKind::Random => {
                 Box::new(RandomGradients::new(self.random_max, self.random_hold))

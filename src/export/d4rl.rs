@@ -7,12 +7,14 @@ use std::sync::Arc;
 
 use crate::batch::{EpisodeStatus, MANIFEST, Manifest};
 use crate::export::npy;
-use crate::export::{ExportError, NpzWriter, OBS_DIM, OBSERVATION_NAMES, observation};
+use crate::export::{ExportError, NpzWriter};
+use crate::geometry::WallCache;
 use crate::math::Vec3;
 use crate::mdp::Summary;
 use crate::model::Model;
 use crate::sim::Simulation;
 use crate::spec::Spec;
+use crate::task::{OBS_DIM, OBSERVATION_NAMES, Observation};
 
 /// What was exported.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -111,6 +113,35 @@ fn list_episodes(input: &Path) -> Result<Vec<(i64, PathBuf)>, ExportError> {
     ))
 }
 
+/// The observation of a `dataset.csv` row's state: time `t` \[s\], position `p` \[m\],
+/// velocity `v` \[m/s\], fluid speed `v_fluid` \[m/s\], the gradient applied through the step
+/// `g` \[T/m\], with the episode's `target` \[m\]; the gap from an exact wall query.
+fn row_observation(
+    model: &Model,
+    t: f64,
+    p: &Vec3,
+    v: &Vec3,
+    v_fluid: f64,
+    g: &Vec3,
+    target: &Vec3,
+) -> [f64; OBS_DIM] {
+    let wall = model.anatomy().query(p, &mut WallCache::default());
+    Observation {
+        t,
+        position: *p,
+        velocity: *v,
+        // |(s, 0, 0)| = |s| exactly (√(s²) rounds back to |s|).
+        fluid_velocity: Vec3::new(v_fluid, 0.0, 0.0),
+        gradient: *g,
+        target: *target,
+        d_target: (target - p).norm(),
+        gap: wall.gap(model.radius()),
+        wall_normal: wall.normal,
+        ..Observation::default()
+    }
+    .vector(model.anatomy())
+}
+
 fn add_episode(
     a: &mut Arrays,
     id: i64,
@@ -158,15 +189,7 @@ fn add_episode(
         ));
     }
     let target = Vec3::from(summary.target);
-    let mut prev = observation(
-        &model,
-        o0.t,
-        &o0.position,
-        &o0.velocity,
-        o0.fluid_velocity.norm(),
-        &sim.data().gradient,
-        &target,
-    );
+    let mut prev = Observation { target, ..o0 }.vector(model.anatomy());
     let csv_path = dir.join("dataset.csv");
     let bad = |m: String| ExportError::invalid(&csv_path, m);
     let mut r = csv::Reader::from_path(&csv_path).map_err(|e| bad(e.to_string()))?;
@@ -190,7 +213,7 @@ fn add_episode(
         let p = Vec3::new(v[1], v[2], v[3]);
         let vel = Vec3::new(v[4], v[5], v[6]);
         let g = Vec3::new(v[8], v[9], v[10]);
-        let next = observation(&model, v[0], &p, &vel, v[7], &g, &target);
+        let next = row_observation(&model, v[0], &p, &vel, v[7], &g, &target);
         a.t.push(prev[0]);
         a.observations.extend(prev.iter().map(|&x| x as f32));
         a.next_observations.extend(next.iter().map(|&x| x as f32));

@@ -2,7 +2,6 @@
 //!
 //! - [`npy`]: arrays in the NPY format 1.0, written by hand;
 //! - [`NpzWriter`]: a zip of `.npy` members, byte-reproducible (fixed timestamps, stored);
-//! - [`observation`]: the documented observation vector ([`OBSERVATION_NAMES`]);
 //! - [`export_npz`]: `observations`, `actions`, `rewards`, `terminals`, `timeouts`,
 //!   `next_observations` and `infos/*` from `dataset.csv` files.
 
@@ -10,9 +9,7 @@ mod d4rl;
 mod error;
 pub mod npy;
 mod npz;
-mod observation;
 
 pub use d4rl::{ExportSummary, export_npz};
 pub use error::ExportError;
 pub use npz::NpzWriter;
-pub use observation::{OBS_DIM, OBSERVATION_NAMES, observation};

@@ -4,7 +4,7 @@
 //! with v_f(t) = v_mean + v_pulse · sin(2π f_c t). Beyond it: Fourier, tabulated and
 //! physiological waveforms; Poiseuille and Womersley profiles about the local centerline;
 //! flow split among branches (Murray's law or given fractions) and blended across junctions;
-//! the Haberman–Sayre wall factor for the drag. Every model, formula and source is in
+//! Every model, formula and source is in
 //! `docs/flow.md`.
 
 mod bessel;
@@ -13,7 +13,6 @@ mod network;
 mod profile;
 mod rotor;
 mod spec;
-mod wall_factor;
 mod waveform;
 mod womersley;
 
@@ -23,6 +22,5 @@ pub use network::{BranchHit, FlowBranch};
 pub use profile::Profile;
 pub use rotor::{FlowPhase, RESYNC, SinusoidRotor};
 pub use spec::{FlowSpec, ProfileKind, Split, SplitRule, TableQuantity, WaveformKind};
-pub use wall_factor::{LAMBDA_MAX, haberman_sayre};
 pub use waveform::Waveform;
 pub use womersley::{ALPHA_MAX, Shape as WomersleyShape, Womersley};

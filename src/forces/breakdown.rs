@@ -1,23 +1,16 @@
-//! The per-force breakdown of one evaluation (like MuJoCo's qfrc_* before their sum).
+//! The per-law breakdown of one evaluation (like MuJoCo's qfrc_* before their sum).
 
+use std::ops::{Index, IndexMut};
+
+use crate::forces::Law;
 use crate::math::{Real, Vec3};
 
 /// Every force on the robot at one state, and the quantities they were computed from.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ForceBreakdown {
-    /// Magnetic force F_m \[N\] (eq. 15).
-    pub magnetic: Vec3,
-    /// Hybrid drag F_d \[N\] (eq. 9 + Stokes).
-    pub drag: Vec3,
-    /// Apparent weight W_a \[N\] (eq. 11).
-    pub weight: Vec3,
-    /// Electrostatic attraction F_el \[N\] (eq. 20).
-    pub electrostatic: Vec3,
-    /// Wall contact F_c \[N\] (eq. 25).
-    pub contact: Vec3,
-    /// Sum of the robot–obstacle Hertz contacts \[N\] (zero without obstacles).
-    pub obstacle: Vec3,
-    /// The sum \[N\].
+    /// The force of each law \[N\], indexed by [`Law`] (zero when a law is off).
+    pub parts: [Vec3; Law::COUNT],
+    /// The sum of the parts in [`Law::ALL`] order \[N\].
     pub total: Vec3,
     /// Fluid velocity u at the robot \[m/s\].
     pub fluid_velocity: Vec3,
@@ -27,9 +20,47 @@ pub struct ForceBreakdown {
     pub normal: Vec3,
 }
 
+impl Index<Law> for ForceBreakdown {
+    type Output = Vec3;
+    #[inline(always)]
+    fn index(&self, law: Law) -> &Vec3 {
+        &self.parts[law as usize]
+    }
+}
+
+impl IndexMut<Law> for ForceBreakdown {
+    #[inline(always)]
+    fn index_mut(&mut self, law: Law) -> &mut Vec3 {
+        &mut self.parts[law as usize]
+    }
+}
+
 impl ForceBreakdown {
     /// ‖F_c‖ \[N\], the quantity eq. 26 penalizes.
     pub fn contact_magnitude(&self) -> Real {
-        self.contact.norm()
+        self[Law::Contact].norm()
+    }
+
+    /// The sum of every part, in [`Law::ALL`] order \[N\] (what [`ForceBreakdown::total`]
+    /// holds).
+    #[inline(always)]
+    pub fn sum(&self) -> Vec3 {
+        // `parts` is indexed by `Law as usize`, which is the order of `Law::ALL`.
+        let [a, b, c, d, e, g] = &self.parts;
+        a + b + c + d + e + g
+    }
+
+    /// `fixed` (the step's [`crate::forces::ForceLaws::fixed_sum`]) plus every other part, in
+    /// [`Law::ALL`] order \[N\]: the total an RK4 stage uses. Equal to [`ForceBreakdown::sum`]
+    /// up to rounding (the same parts, the fixed ones added first).
+    #[inline(always)]
+    pub fn sum_after(&self, fixed: &Vec3) -> Vec3 {
+        let mut f = *fixed;
+        Law::each(|law| {
+            if !law.fixed_through_step() {
+                f += self[law];
+            }
+        });
+        f
     }
 }

@@ -1,4 +1,5 @@
-//! Hybrid hydrodynamic drag (paper eq. 9 plus the superposed Stokes term of Section III-G).
+//! Hybrid hydrodynamic drag (paper eq. 9 plus the superposed Stokes term of Section III-G),
+//! with the wall effect of the vessel (Haberman & Sayre 1958), nominal or local.
 //!
 //! F_d = −½ ρ_f A C_d (‖v − u‖/β)² (v − u)/‖v − u‖ − K_s · 6πηr (v − u)
 //!
@@ -8,9 +9,13 @@
 //! term \[-\]; F_d in \[N\]. The quadratic term is Newton drag (Re ≫ 1), the linear one Stokes
 //! drag (Re ≪ 1); their sum is the two-term correlation C_D = 24/Re + C_d, used here at the
 //! robot's Re ≈ 1–20. With the Haberman–Sayre wall model both terms are multiplied by the same
-//! K(λ) (β = K^(−1/2)); with the paper's constant β only the quadratic term is.
+//! K(λ) (β = K^(−1/2)), λ = r/R from the vessel's nominal radius or, with
+//! `drag.wall_factor = "haberman_sayre_local"`, from the local lumen radius R(p) at every
+//! evaluation; with the paper's constant β only the quadratic term is corrected.
 
+use crate::forces::haberman_sayre;
 use crate::math::{Real, Vec3};
+use crate::spec::{DragSpec, WallFactorModel};
 
 /// The two drag coefficients, precomputed once per model.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,6 +36,12 @@ impl DragLaw {
             linear: stokes_factor * 6.0 * std::f64::consts::PI * eta * r,
         }
     }
+
+    /// No drag at all (the law switched off).
+    pub const OFF: Self = Self {
+        quadratic: 0.0,
+        linear: 0.0,
+    };
 
     /// F_d \[N\] for the relative velocity `v_rel = v − u` \[m/s\].
     ///
@@ -61,6 +72,98 @@ impl DragLaw {
     }
 }
 
+/// The drag of a model: [`DragLaw`] with the vessel's wall factor applied, or applied at each
+/// evaluation from the local lumen radius.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Drag {
+    /// The coefficients with the nominal wall factor K(r/R_nominal) (what a controller's
+    /// feed-forward uses; what [`Drag::force`] uses unless local).
+    nominal: DragLaw,
+    /// The wall-effect factor at the nominal radius \[-\] (1: none).
+    nominal_factor: Real,
+    /// The unconfined coefficients (K = 1), scaled by K(r/R(p)) when `local`.
+    unconfined: DragLaw,
+    /// Apply the wall factor from the local lumen radius at each evaluation.
+    local: bool,
+    /// Robot radius r \[m\] (the local confinement λ = r/R(p)).
+    radius: Real,
+}
+
+impl Drag {
+    /// The drag for fluid density `rho_f` \[kg/m³\], viscosity `eta` \[Pa·s\], robot radius `r`
+    /// \[m\] in a vessel of nominal lumen radius `nominal_radius` \[m\]; `on = false` switches
+    /// it off.
+    pub fn compile(
+        spec: &DragSpec,
+        rho_f: Real,
+        eta: Real,
+        r: Real,
+        nominal_radius: Real,
+        on: bool,
+    ) -> Self {
+        let lambda = r / nominal_radius;
+        let (beta, factor) = match spec.wall_factor {
+            WallFactorModel::HabermanSayre | WallFactorModel::HabermanSayreLocal => {
+                let k = haberman_sayre(lambda);
+                (1.0 / k.sqrt(), k)
+            }
+            WallFactorModel::Constant => (spec.beta, 1.0),
+            WallFactorModel::None => (1.0, 1.0),
+        };
+        let stokes = if spec.stokes { factor } else { 0.0 };
+        if !on {
+            return Self {
+                nominal: DragLaw::OFF,
+                nominal_factor: factor,
+                unconfined: DragLaw::OFF,
+                local: false,
+                radius: r,
+            };
+        }
+        let nominal = DragLaw::new(rho_f, eta, r, spec.cd, beta, stokes);
+        let unit_stokes = if spec.stokes { 1.0 } else { 0.0 };
+        Self {
+            nominal,
+            nominal_factor: factor,
+            unconfined: DragLaw::new(rho_f, eta, r, spec.cd, 1.0, unit_stokes),
+            local: spec.wall_factor == WallFactorModel::HabermanSayreLocal,
+            radius: r,
+        }
+    }
+
+    /// The coefficients at the nominal wall factor.
+    pub fn nominal(&self) -> &DragLaw {
+        &self.nominal
+    }
+
+    /// The wall-effect factor K at the nominal radius \[-\] (1 = none).
+    pub fn nominal_factor(&self) -> Real {
+        self.nominal_factor
+    }
+
+    /// Whether [`Drag::force`] needs the local lumen radius.
+    #[inline(always)]
+    pub fn is_local(&self) -> bool {
+        self.local
+    }
+
+    /// F_d \[N\] for the relative velocity `v_rel` \[m/s\]; `lumen_radius` \[m\] is the local
+    /// lumen radius R(p), read only when [`Drag::is_local`].
+    #[inline(always)]
+    pub fn force(&self, v_rel: &Vec3, lumen_radius: Real) -> Vec3 {
+        if self.local {
+            let k = haberman_sayre(self.radius / lumen_radius);
+            DragLaw {
+                quadratic: self.unconfined.quadratic * k,
+                linear: self.unconfined.linear * k,
+            }
+            .force(v_rel)
+        } else {
+            self.nominal.force(v_rel)
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -71,5 +174,21 @@ mod tests {
         let v = d.terminal_speed(3.364e-6);
         let f = d.force(&Vec3::new(v, 0.0, 0.0));
         assert!((f.x + 3.364e-6).abs() < 1e-18);
+    }
+
+    #[test]
+    fn local_drag_at_the_nominal_radius_is_the_nominal_drag() {
+        // K(r/R) applied per evaluation at R = R_nominal multiplies both unconfined terms by
+        // the same K the nominal law carries: equal up to rounding.
+        let spec = DragSpec {
+            wall_factor: WallFactorModel::HabermanSayreLocal,
+            ..DragSpec::default()
+        };
+        let d = Drag::compile(&spec, 1060.0, 0.0035, 250e-6, 1.5e-3, true);
+        let v = Vec3::new(0.05, -0.01, 0.002);
+        let (a, b) = (d.force(&v, 1.5e-3), d.nominal().force(&v));
+        assert!((a - b).norm() <= 1e-15 * b.norm(), "{a:?} {b:?}");
+        // Closer confinement: more drag.
+        assert!(d.force(&v, 0.5e-3).norm() > b.norm());
     }
 }

@@ -5,7 +5,7 @@
 //!
 //! Symbols: τ_m ferromagnetic volume fraction \[-\], V = 4/3 π r³ robot volume \[m³\], M_sat
 //! saturation magnetization \[A/m\], ∇B applied gradient \[T/m\]; F_m in \[N\]. Each gradient
-//! component is limited by the coil system to ±1 T/m (Section IV).
+//! component is limited by the coil system to ±1 T/m (Section IV; `crate::actuation`).
 
 use crate::math::{Real, Vec3};
 
@@ -20,12 +20,6 @@ pub fn magnetic_capacity(radius: Real, tau_m: Real, m_sat: Real) -> Real {
     tau_m * (4.0 / 3.0) * std::f64::consts::PI * radius.powi(3) * m_sat
 }
 
-/// Each component of `gradient` \[T/m\] clamped to ±`limit` \[T/m\].
-#[inline]
-pub fn saturate(gradient: &Vec3, limit: Real) -> Vec3 {
-    gradient.map(|g| g.clamp(-limit, limit))
-}
-
 /// F_m = capacity · ∇B \[N\] (eq. 15), `capacity` \[A·m²\], `gradient` \[T/m\] (already saturated).
 ///
 /// ```
@@ -36,15 +30,4 @@ pub fn saturate(gradient: &Vec3, limit: Real) -> Vec3 {
 #[inline]
 pub fn magnetic_force(capacity: Real, gradient: &Vec3) -> Vec3 {
     gradient * capacity
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn saturation_is_per_component() {
-        let g = saturate(&Vec3::new(2.0, -3.0, 0.5), 1.0);
-        assert_eq!(g, Vec3::new(1.0, -1.0, 0.5));
-    }
 }

@@ -1,7 +1,9 @@
 //! The compiled vessel a simulation runs in: wall queries, exits, the centerline.
 
 use crate::error::SpecError;
-use crate::geometry::centerline::{Branch, CenterlineGraph};
+use std::sync::Arc;
+
+use crate::geometry::centerline::{Branch, CenterlineGraph, CenterlineIndex};
 use crate::geometry::centerline::{extract_centerline, read_centerline_json, read_vmtk_centerline};
 use crate::geometry::mesh::{LoadedMesh, VesselMesh, load_mesh};
 use crate::geometry::spec::{AnatomyKind, AnatomySpec};
@@ -15,16 +17,16 @@ pub enum Anatomy {
     Cylinder {
         /// The tube.
         tube: Cylinder,
-        /// Its centerline: one straight branch along the axis.
-        centerline: CenterlineGraph,
+        /// Its centerline (one straight branch along the axis) and its index.
+        centerline: Arc<CenterlineIndex>,
     },
     /// A triangle-mesh vessel (loaded, welded, oriented into the lumen).
     Mesh {
         /// The wall, its BVH and openings.
         mesh: Box<VesselMesh>,
-        /// Its centerline: from `anatomy.centerline`, the mesh's `NAME.centerline.json`, or
-        /// extracted from the mesh.
-        centerline: CenterlineGraph,
+        /// Its centerline and its index: from `anatomy.centerline`, the mesh's
+        /// `NAME.centerline.json`, or extracted from the mesh.
+        centerline: Arc<CenterlineIndex>,
     },
 }
 
@@ -46,6 +48,7 @@ impl Anatomy {
                         vec![tube.radius, tube.radius],
                     )],
                 };
+                let centerline = Arc::new(CenterlineIndex::new(centerline));
                 Ok(Anatomy::Cylinder { tube, centerline })
             }
             AnatomyKind::Mesh => {
@@ -56,6 +59,7 @@ impl Anatomy {
                 let centerline = mesh_centerline(spec, file, &loaded)?;
                 let mut mesh = Box::new(VesselMesh::from_loaded(loaded)?);
                 mesh.set_centerline(&centerline);
+                let centerline = Arc::new(CenterlineIndex::new(centerline));
                 Ok(Anatomy::Mesh { mesh, centerline })
             }
         }
@@ -110,6 +114,11 @@ impl Anatomy {
 
     /// The centerline graph (branch 0 starts at the inlet).
     pub fn centerline(&self) -> &CenterlineGraph {
+        self.centerline_index().graph()
+    }
+
+    /// The centerline's nearest-point index (shared: cloning the handle is cheap).
+    pub fn centerline_index(&self) -> &Arc<CenterlineIndex> {
         match self {
             Anatomy::Cylinder { centerline, .. } | Anatomy::Mesh { centerline, .. } => centerline,
         }
@@ -122,7 +131,7 @@ impl Anatomy {
             Anatomy::Mesh { mesh, centerline } => mesh
                 .largest_opening()
                 .map(|i| mesh.openings[i].diameter / 2.0)
-                .or_else(|| centerline.branches.first().map(|b| b.radii[0]))
+                .or_else(|| centerline.graph().branches.first().map(|b| b.radii[0]))
                 .unwrap_or(0.0),
         }
     }
@@ -149,6 +158,7 @@ impl Anatomy {
             Anatomy::Mesh { mesh, centerline } => match mesh.largest_opening() {
                 Some(i) => -mesh.openings[i].normal,
                 None => centerline
+                    .graph()
                     .branches
                     .first()
                     .map_or(Vec3::x(), |b| b.at(0.0).1),

@@ -23,6 +23,13 @@ pub struct WallSample {
     pub far: bool,
 }
 
+impl Default for WallSample {
+    /// [`WallSample::far`].
+    fn default() -> Self {
+        Self::far()
+    }
+}
+
 impl WallSample {
     /// A sample for a point with no wall in reach (`distance = +inf`, normal +z).
     pub fn far() -> Self {

@@ -2,6 +2,7 @@
 
 use std::io::{self, Write};
 
+use crate::forces::Law;
 use crate::sim::StepOutcome;
 
 /// The paper's 12 columns, in order.
@@ -194,10 +195,10 @@ impl<W: Write> RecordSink for DatasetWriter<W> {
         if self.extended {
             let f = &o.forces;
             for x in [
-                f.contact.norm(),
-                f.electrostatic.norm(),
-                f.drag.norm(),
-                f.magnetic.norm(),
+                f[Law::Contact].norm(),
+                f[Law::Electrostatic].norm(),
+                f[Law::Drag].norm(),
+                f[Law::Magnetic].norm(),
                 f.gap,
                 o.d_target,
                 o.d_target_prev,
@@ -211,7 +212,7 @@ impl<W: Write> RecordSink for DatasetWriter<W> {
             self.push_field(if o.truncated { b"1" } else { b"0" });
         }
         if self.obstacles {
-            self.num(o.forces.obstacle.norm());
+            self.num(o.forces[Law::Obstacle].norm());
             self.num(o.nearest_obstacle);
         }
         // Replace the trailing comma by the newline.

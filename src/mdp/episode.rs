@@ -40,14 +40,8 @@ pub fn run_episode_observed(
     let mut obs = sim.reset(seed);
     controller.reset(seed);
     observe(sim)?;
-    let direct = controller.applies_gradient_directly();
     loop {
-        let action = controller.act(&obs);
-        let out = if direct {
-            sim.step_applied_ref(action)?
-        } else {
-            sim.step_ref(action)?
-        };
+        let out = sim.step(controller.act(&obs))?;
         sink.record(out)?;
         let done = out.terminated || out.truncated;
         observe(sim)?;

@@ -4,7 +4,6 @@
 mod atomic;
 mod dataset;
 mod episode;
-mod reward;
 mod run_folder;
 mod summary;
 
@@ -13,6 +12,5 @@ pub use dataset::{
     DatasetWriter, EXTENDED_COLUMNS, OBSTACLE_EXTENDED_COLUMNS, PAPER_COLUMNS, RecordSink,
 };
 pub use episode::{EpisodeResult, run_episode, run_episode_observed};
-pub use reward::reward;
 pub use run_folder::{RunOptions, write_run};
 pub use summary::Summary;

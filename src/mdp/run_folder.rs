@@ -34,12 +34,11 @@ pub fn write_run(
     let mut sim = Simulation::from_model(model);
     let path = out.join("dataset.csv");
     let file = AtomicFile::create(&path)?;
-    let obstacles = sim.model().obstacles.is_some();
+    let obstacles = sim.model().obstacles().is_some();
     let mut writer = DatasetWriter::with_obstacles(file, opts.extended, obstacles)?;
     let csv_every = sim
         .model()
-        .obstacles
-        .as_ref()
+        .obstacles()
         .map_or(0, |o| o.spec.csv_every);
     let result = if csv_every == 0 {
         run_episode(&mut sim, controller, opts.seed, &mut writer)?
@@ -61,7 +60,7 @@ pub fn write_run(
     let summary = Summary::of(&sim, &result, opts.scenario.as_deref(), opts.extended);
     AtomicFile::write_all(
         &out.join("spec.toml"),
-        sim.model().spec.to_toml().as_bytes(),
+        sim.model().spec().to_toml().as_bytes(),
     )?;
     let json = serde_json::to_string_pretty(&summary).map_err(std::io::Error::other)? + "\n";
     AtomicFile::write_all(&out.join("summary.json"), json.as_bytes())?;

@@ -4,7 +4,6 @@
 //! Stokes drag toward the local flow, colliding with the wall and each other through rapier,
 //! and touching the robot through a Hertz law that acts on both.
 
-mod contact;
 mod csv;
 mod model;
 mod near;
@@ -15,7 +14,6 @@ mod tube;
 mod wall;
 mod world;
 
-pub use contact::{NearObstacle, ObstacleContactLaw, obstacle_force};
 pub use csv::{OBSTACLE_COLUMNS, ObstacleCsvWriter};
 pub use model::{ObstacleModel, ObstacleModelRef};
 pub use shape::ObstacleGeometry;

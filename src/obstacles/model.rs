@@ -8,7 +8,8 @@ use rapier3d_f64::prelude::SharedShape;
 use crate::error::SpecError;
 use crate::geometry::Anatomy;
 use crate::math::{Real, Vec3, to_parry};
-use crate::obstacles::{ObstacleContactLaw, ObstacleGeometry, ObstacleSpec, ObstacleWall};
+use crate::forces::ObstacleContactLaw;
+use crate::obstacles::{ObstacleGeometry, ObstacleSpec, ObstacleWall};
 use crate::spec::Spec;
 
 /// Everything about the obstacles that is fixed for a run.

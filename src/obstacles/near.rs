@@ -8,7 +8,8 @@
 //! robot `|p − p0|`.
 
 use crate::math::{Real, Vec3};
-use crate::obstacles::{NearObstacle, ObstacleState};
+use crate::forces::NearObstacle;
+use crate::obstacles::ObstacleState;
 
 /// Candidate bodies for the robot–obstacle contact and the nearest-obstacle distance.
 #[derive(Clone, Debug, Default)]

@@ -15,7 +15,8 @@ use crate::math::{MIN_VAL, Real, Vec3};
 use crate::obstacles::near::{NearCache, scan};
 use crate::obstacles::rapier_set::RapierSet;
 use crate::obstacles::wall::SegmentRef;
-use crate::obstacles::{LumenCheck, NearObstacle, ObstacleModel};
+use crate::forces::NearObstacle;
+use crate::obstacles::{LumenCheck, ObstacleModel};
 
 /// Newton iterations of the implicit robot-contact solve (converges in 3–5).
 const NEWTON_ITERATIONS: usize = 12;

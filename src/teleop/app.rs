@@ -218,7 +218,7 @@ pub fn run_window(
     state: TeleopState,
     options: WindowOptions,
 ) -> Result<WindowReport, String> {
-    let (lo, hi) = anatomy_bounds(&model.anatomy);
+    let (lo, hi) = anatomy_bounds(model.anatomy());
     // Stretch the cross-section so a 3 mm × 0.5 m tube reads as a tube (display only).
     let extent = hi - lo;
     let thin = extent.y.max(extent.z).max(1e-9);
@@ -233,7 +233,7 @@ pub fn run_window(
         history: History::default(),
         status: Status::default(),
         camera,
-        wireframe: anatomy_wireframe(&model.anatomy),
+        wireframe: anatomy_wireframe(model.anatomy()),
         follow: false,
         started: Instant::now(),
         frames: 0,

@@ -10,6 +10,7 @@ use std::sync::{Arc, Mutex, MutexGuard};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
+use crate::forces::Law;
 use crate::math::{Real, Vec3};
 use crate::mdp::Summary;
 use crate::sim::StepOutcome;
@@ -57,8 +58,8 @@ impl Snapshot {
             position: o.position,
             flow_speed: o.forces.fluid_velocity.norm(),
             gradient: o.gradient,
-            electrostatic: o.forces.electrostatic.norm(),
-            contact: o.forces.contact.norm(),
+            electrostatic: o.forces[Law::Electrostatic].norm(),
+            contact: o.forces[Law::Contact].norm(),
         }
     }
 }
@@ -191,9 +192,9 @@ fn status_of(s: &Session, episode: u64, status: &mut Status) {
     status.position = d.position;
     status.start = d.start;
     status.target = d.target;
-    status.target_radius = m.target_radius;
-    status.robot_radius = m.radius;
-    status.levitation = m.spec.actuation.levitation;
+    status.target_radius = m.task().target_radius;
+    status.robot_radius = m.radius();
+    status.levitation = m.spec().actuation.levitation;
     status.done = sim.done();
     status.obstacles = obstacle_spheres(sim);
 }
@@ -218,7 +219,7 @@ fn handle(session: &mut Session, req: Request, episode: &mut u64, status: &mut S
 }
 
 fn sim_loop(mut session: Session, link: &Mutex<Link>) -> Session {
-    let dt = session.sim().model().dt;
+    let dt = session.sim().model().dt();
     let mut episode = 0u64;
     let mut status = Status::default();
     let mut pending: Vec<Snapshot> = Vec::new();

@@ -67,7 +67,7 @@ impl Session {
         if self.sim.done() {
             return Ok(None);
         }
-        let out = self.sim.step(command)?;
+        let out = *self.sim.step(command)?;
         self.record.push(out);
         Ok(Some(out))
     }
@@ -83,12 +83,12 @@ impl Session {
     /// model is recompiled with `actuation.levitation` changed (the anatomy is reused).
     pub fn set_levitation(&mut self, on: bool) -> Result<(), SpecError> {
         let old = self.sim.model();
-        if old.spec.actuation.levitation == on {
+        if old.spec().actuation.levitation == on {
             return Ok(());
         }
-        let mut spec = old.spec.clone();
+        let mut spec = old.spec().clone();
         spec.actuation.levitation = on;
-        let model = Arc::new(Model::compile_with(&spec, old.anatomy.clone())?);
+        let model = Arc::new(Model::compile_with(&spec, old.anatomy().clone())?);
         let data = self.sim.data().clone();
         let mut sim = Simulation::from_model(model);
         *sim.data_mut() = data;
@@ -132,7 +132,7 @@ impl Session {
         );
         AtomicFile::write_all(
             &out.join("spec.toml"),
-            self.sim.model().spec.to_toml().as_bytes(),
+            self.sim.model().spec().to_toml().as_bytes(),
         )?;
         let json = serde_json::to_string_pretty(&summary).map_err(std::io::Error::other)? + "\n";
         AtomicFile::write_all(&out.join("summary.json"), json.as_bytes())?;

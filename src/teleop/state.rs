@@ -105,12 +105,12 @@ impl TeleopState {
     pub fn new(model: &Model, out_dir: PathBuf) -> Self {
         Self {
             sensitivity: DEFAULT_SENSITIVITY,
-            magnitude: model.max_gradient,
+            magnitude: model.coils().max_gradient,
             gradient: Vec3::zeros(),
-            levitation: model.spec.actuation.levitation,
+            levitation: model.spec().actuation.levitation,
             paused: false,
             real_time_factor: 1.0,
-            max_gradient: model.max_gradient,
+            max_gradient: model.coils().max_gradient,
             out_dir,
             exports: 0,
             requests: Vec::new(),

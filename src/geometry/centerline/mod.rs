@@ -1,4 +1,4 @@
-//! Centerlines: the graph and its fast projection, our file format, VMTK centerlines, and
+//! Centerlines: the graph and its one nearest-point index ([`CenterlineIndex`]), our file format, VMTK centerlines, and
 //! extraction from a mesh.
 
 mod axial;
@@ -6,8 +6,8 @@ mod extract;
 mod format;
 mod graph;
 mod grid;
-mod index;
 mod merge;
+mod nearest;
 mod vmtk;
 
 pub use axial::AxialChunks;
@@ -18,6 +18,6 @@ pub use format::{
 pub(crate) use graph::project_on_segment;
 pub use graph::{Branch, CenterlineGraph, CenterlineProjection};
 pub use grid::{GridEntry, SegmentGrid};
-pub use index::CenterlineIndex;
 pub use merge::{RadiusPath, distance_to_polyline, graph_from_paths};
+pub use nearest::{CenterlineIndex, SegmentHit};
 pub use vmtk::{VMTK_RADIUS_ARRAY, read_vmtk_centerline, vmtk_graph, vmtk_polylines};

@@ -1,34 +1,12 @@
 //! Where an episode starts and where its target is: fixed points, the anatomy's defaults, or
-//! random points on the centerline drawn from the episode seed.
+//! random points on the centerline drawn from the episode seed (`task.start`, `task.target`:
+//! [`crate::spec::PointSpec`]).
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
 
 use crate::geometry::Anatomy;
 use crate::math::{Real, Vec3};
-
-/// A point in the spec: `[x, y, z]` \[m\], `"auto"` or `"random"`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum PointSpec {
-    /// A fixed point \[m\].
-    At([f64; 3]),
-    /// A keyword.
-    Named(PointKeyword),
-}
-
-/// Point keywords.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum PointKeyword {
-    /// The anatomy's default: for a start 2 % along the inlet branch; for a target 90 % along
-    /// the longest root-to-outlet path (the paper's tube: x = 0.01 m and x = 0.45 m on the axis).
-    Auto,
-    /// A point on the centerline drawn from the episode seed (uniform in arc length, at least
-    /// `task.random_margin` from the branch ends).
-    Random,
-}
 
 /// A compiled point: fixed, or drawn at each reset.
 #[derive(Clone, Copy, Debug, PartialEq)]

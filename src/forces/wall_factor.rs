@@ -1,7 +1,7 @@
 //! Wall effect on the drag of a sphere in a tube.
 
 /// Largest confinement λ = r/R used by [`haberman_sayre`] (larger values are clamped; the same
-/// limit as the core's drag law).
+/// limit as the drag law's local wall factor).
 pub const LAMBDA_MAX: f64 = 0.95;
 
 /// Haberman–Sayre wall-correction factor K(λ) for a sphere moving along the axis of a
@@ -15,7 +15,7 @@ pub const LAMBDA_MAX: f64 = 0.95;
 /// (the fit is an extrapolation near the wall; the formula stays finite up to λ = 1, K(1) ≈ 331).
 ///
 /// ```
-/// use endonav::flow::haberman_sayre;
+/// use endonav::forces::haberman_sayre;
 /// assert_eq!(haberman_sayre(0.0), 1.0);
 /// assert!((haberman_sayre(0.5) - 5.870005).abs() < 1e-6);
 /// // The paper's robot (r = 250 µm) in its 1.5 mm tube: λ = 1/6, K = 1.51817.

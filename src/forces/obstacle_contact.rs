@@ -24,7 +24,7 @@ impl ObstacleContactLaw {
     /// From both moduli \[Pa\], Poisson ratios \[-\] and radii \[m\].
     ///
     /// ```
-    /// use endonav::obstacles::ObstacleContactLaw;
+    /// use endonav::forces::ObstacleContactLaw;
     /// // Robot E = 1 MPa, ν = 0.45; cell E = 26 kPa, ν = 0.5 → E* = 3.373e4 Pa;
     /// // R_eff = 250·3.02/253.02 µm = 2.984 µm; K = 4/3·E*·√R_eff = 77.7 N/m^1.5.
     /// let law = ObstacleContactLaw::new(1e6, 0.45, 250e-6, 26e3, 0.5, 3.02e-6);
@@ -78,19 +78,17 @@ pub struct NearObstacle {
     pub velocity: Vec3,
 }
 
-/// Sum of the obstacle forces on the robot at `p` \[N\], time `dt_in` \[s\] into the step.
-#[inline]
-pub fn obstacle_force(
-    law: &ObstacleContactLaw,
-    near: &[NearObstacle],
-    p: &Vec3,
-    dt_in: Real,
-) -> Vec3 {
-    let mut f = Vec3::zeros();
-    for o in near {
-        f += law.force_on_robot(p, &(o.position + o.velocity * dt_in));
+impl ObstacleContactLaw {
+    /// Sum of the forces of the obstacles `near` on the robot at `p` \[N\], `dt_in` \[s\]
+    /// into the step (their centres moved on at their frozen velocities).
+    #[inline]
+    pub fn force(&self, near: &[NearObstacle], p: &Vec3, dt_in: Real) -> Vec3 {
+        let mut f = Vec3::zeros();
+        for o in near {
+            f += self.force_on_robot(p, &(o.position + o.velocity * dt_in));
+        }
+        f
     }
-    f
 }
 
 #[cfg(test)]

@@ -10,7 +10,7 @@ use crate::spec::RewardSpec;
 /// target was reached.
 ///
 /// ```
-/// use endonav::mdp::reward;
+/// use endonav::task::reward;
 /// use endonav::spec::RewardSpec;
 /// // Table II row 3: 0.09691 of progress reward plus the 5000 bonus, no contact.
 /// let (r, reached) = reward(&RewardSpec::default(), 0.0004 + 0.09691 / 5000.0, 0.0004, 0.0, 5e-4);

@@ -1,0 +1,153 @@
+//! The task of an episode, compiled from `[task]` and `[reward]`: where it starts, where it
+//! should go, when it ends, and what each step earns.
+
+use crate::error::SpecError;
+use crate::geometry::Anatomy;
+use crate::math::{Real, Vec3};
+use crate::spec::{PointKeyword, PointSpec, RewardSpec, TaskSpec};
+use crate::task::{PointChoice, Stream, along_inlet, along_longest_path, random_point, reward};
+
+/// How one step ended, as the task judges it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Judgement {
+    /// The step's reward (eq. 26, less the obstacle-contact term when obstacles exist).
+    pub reward: Real,
+    /// The target was reached: the episode terminates.
+    pub terminated: bool,
+    /// The time limit was reached or the robot left the vessel (never with `terminated`).
+    pub truncated: bool,
+    /// The robot left through an inlet or outlet (and did not reach the target).
+    pub exited: bool,
+}
+
+/// What one step did, as the task needs to know it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Transition {
+    /// Distance to the target before the step \[m\].
+    pub d_prev: Real,
+    /// Distance to the target after it \[m\].
+    pub d_now: Real,
+    /// ‖F_c‖ at the end of the step (0 off the wall) \[N\].
+    pub contact_force: Real,
+    /// ‖robot–obstacle force‖ at the end of the step \[N\] (`None` without obstacles).
+    pub obstacle_force: Option<Real>,
+    /// The robot is past an inlet or outlet.
+    pub outside: bool,
+    /// Steps taken, this one included.
+    pub steps: u64,
+}
+
+/// The compiled task.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Task {
+    /// Start position \[m\] (or drawn per episode).
+    pub start: PointChoice,
+    /// Start velocity \[m/s\].
+    pub start_velocity: Vec3,
+    /// Target \[m\] (or drawn per episode).
+    pub target: PointChoice,
+    /// Target radius \[m\].
+    pub target_radius: Real,
+    /// Steps until the time limit.
+    pub max_steps: u64,
+    /// Random points keep this far from branch ends \[m\].
+    pub random_margin: Real,
+    /// Reward weights (eq. 26).
+    pub reward: RewardSpec,
+}
+
+impl Task {
+    /// Compiles `task` and `reward` for a robot of radius `robot_radius` \[m\] in `anatomy`,
+    /// stepped at `dt` \[s\]: fixed starts must hold the robot inside the lumen, fixed targets
+    /// must be inside it.
+    pub fn compile(
+        task: &TaskSpec,
+        reward: &RewardSpec,
+        anatomy: &Anatomy,
+        robot_radius: Real,
+        dt: Real,
+    ) -> Result<Self, SpecError> {
+        let r = robot_radius;
+        let start = match task.start {
+            PointSpec::At(p) => PointChoice::Fixed(Vec3::from(p)),
+            PointSpec::Named(PointKeyword::Auto) => PointChoice::Fixed(along_inlet(anatomy, 0.02)),
+            PointSpec::Named(PointKeyword::Random) => PointChoice::Random,
+        };
+        let target = match task.target {
+            PointSpec::At(p) => PointChoice::Fixed(Vec3::from(p)),
+            PointSpec::Named(PointKeyword::Auto) => {
+                PointChoice::Fixed(along_longest_path(anatomy, 0.9))
+            }
+            PointSpec::Named(PointKeyword::Random) => PointChoice::Random,
+        };
+        if let PointChoice::Fixed(p) = start
+            && !anatomy.contains(&p, r)
+        {
+            return Err(SpecError::invalid(
+                "task.start",
+                format!("[{}, {}, {}]", p.x, p.y, p.z),
+                &format!(
+                    "the robot (radius {r} m) centred there is not inside the vessel's lumen{}",
+                    anatomy.describe()
+                ),
+            ));
+        }
+        if let PointChoice::Fixed(p) = target
+            && !anatomy.contains(&p, 0.0)
+        {
+            return Err(SpecError::invalid(
+                "task.target",
+                format!("[{}, {}, {}]", p.x, p.y, p.z),
+                &format!("not inside the vessel's lumen{}", anatomy.describe()),
+            ));
+        }
+        Ok(Self {
+            start,
+            start_velocity: Vec3::from(task.start_velocity),
+            target,
+            target_radius: task.target_radius,
+            max_steps: (task.duration / dt).round().max(1.0) as u64,
+            random_margin: task.random_margin,
+            reward: reward.clone(),
+        })
+    }
+
+    /// The start point of the episode with this seed \[m\].
+    pub fn start_for(&self, anatomy: &Anatomy, seed: u64) -> Vec3 {
+        match self.start {
+            PointChoice::Fixed(p) => p,
+            PointChoice::Random => random_point(anatomy, seed, Stream::Start, self.random_margin),
+        }
+    }
+
+    /// The target of the episode with this seed \[m\].
+    pub fn target_for(&self, anatomy: &Anatomy, seed: u64) -> Vec3 {
+        match self.target {
+            PointChoice::Fixed(p) => p,
+            PointChoice::Random => random_point(anatomy, seed, Stream::Target, self.random_margin),
+        }
+    }
+
+    /// The reward and the end of episode for one step: eq. 26 (and the obstacle-contact
+    /// term), terminated on reaching the target, truncated at the time limit or on leaving
+    /// the vessel.
+    #[inline]
+    pub fn judge(&self, s: &Transition) -> Judgement {
+        let (mut r, reached) = reward(
+            &self.reward,
+            s.d_prev,
+            s.d_now,
+            s.contact_force,
+            self.target_radius,
+        );
+        if let Some(f) = s.obstacle_force {
+            r -= self.reward.obstacle_contact * f;
+        }
+        Judgement {
+            reward: r,
+            terminated: reached,
+            truncated: !reached && (s.outside || s.steps >= self.max_steps),
+            exited: s.outside && !reached,
+        }
+    }
+}
