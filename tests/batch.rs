@@ -391,7 +391,8 @@ fn npz_arrays_line_up_with_the_csv_rows() {
         ends.0 += usize::from(term[i]);
         ends.1 += usize::from(tout[i]);
     }
-    // From the batch: 4 lateral-long episodes reach the target, the other 12 are truncated.
+    // From the batch's design (BATCH's doc): only `lateral` with the `long` override reaches
+    // the target, 2 anatomies × 2 seeds = 4 episodes; the other 12 are truncated.
     assert_eq!(ends, (4, 12));
     python_checks(&d.join("o/dataset.npz"));
 }
@@ -404,9 +405,9 @@ fn python_checks(npz: &Path) {
         .output()
         .is_ok_and(|o| o.status.success());
     if !has_numpy {
-        eprintln!(
-            "SKIPPED: numpy is not importable by `{python}` (pip install numpy, or set ENDONAV_PYTHON); the numpy half of npz_arrays_line_up_with_the_csv_rows did not run"
-        );
+        crate::common::notice(&format!(
+            "SKIPPED (partly) npz_arrays_line_up_with_the_csv_rows: numpy is not importable by `{python}` (pip install numpy, or set ENDONAV_PYTHON); its numpy half did not run"
+        ));
         return;
     }
     let script = r#"
@@ -551,10 +552,10 @@ fn a_killed_batch_resumed_equals_an_uninterrupted_one() {
 
 #[test]
 fn a_mesh_anatomy_is_one_more_entry_and_shards_merge_identically() {
-    let Some(meshes) = crate::common::shared_meshes() else {
+    let Some(mesh) = crate::common::shared_mesh("vmtk-test-data/aorta-surface-open-ends.stl")
+    else {
         return;
     };
-    let mesh = meshes.join("vmtk-test-data/aorta-surface-open-ends.stl");
     let text = format!(
         "duration = 0.02\nseeds = [0, 1]\ncontrollers = [\"autopilot\", \"random\"]\nnpz = true\nspec.task.start = \"auto\"\nspec.task.target = \"auto\"\n[[anatomies]]\nname = \"aorta\"\nmesh = {:?}\nspec.anatomy.units = \"mm\"\n[[anatomies]]\nname = \"tube\"\n",
         mesh.display().to_string()

@@ -9,7 +9,7 @@ use endonav::geometry::generate::GeneratorKind;
 use endonav::geometry::mesh::{Units, load_mesh};
 use std::path::Path;
 
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/meshes");
+use crate::common::shared_mesh;
 
 /// Mean over the extracted points of (distance to the reference centerline)/(reference radius
 /// there), and of |r_extracted − r_reference|/r_reference; plus their maxima.
@@ -60,17 +60,15 @@ fn extraction_on_generated_meshes_matches_the_exact_centerline() {
 
 #[test]
 fn extraction_on_the_vmtk_aorta_matches_vmtks_centerline() {
-    let dir = Path::new(SHARED).join("vmtk-test-data");
-    if !dir.exists() {
-        eprintln!(
-            "SKIPPED: {} not found (the shared real meshes are absent)",
-            dir.display()
-        );
+    let (Some(surface), Some(centerline)) = (
+        shared_mesh("vmtk-test-data/aorta-surface-open-ends.stl"),
+        shared_mesh("vmtk-test-data/aorta-centerline.vtp"),
+    ) else {
         return;
-    }
-    let loaded = load_mesh(&dir.join("aorta-surface-open-ends.stl"), Units::Mm).unwrap();
+    };
+    let loaded = load_mesh(&surface, Units::Mm).unwrap();
     let g = extract_centerline(&loaded.mesh, &loaded.loops, None).unwrap();
-    let vmtk = read_vmtk_centerline(&dir.join("aorta-centerline.vtp"), 1e-3).unwrap();
+    let vmtk = read_vmtk_centerline(&centerline, 1e-3).unwrap();
     // The README: 2 polylines (one per common iliac) sharing the aortic trunk.
     assert_eq!(vmtk.leaves().len(), 2);
     assert_eq!(g.leaves().len(), 2, "one branch per iliac");
@@ -113,14 +111,9 @@ fn extraction_on_the_vmtk_aorta_matches_vmtks_centerline() {
 
 #[test]
 fn vmtk_centerline_reads_as_a_trunk_and_two_iliacs() {
-    let path = Path::new(SHARED).join("vmtk-test-data/aorta-centerline.vtp");
-    if !path.exists() {
-        eprintln!(
-            "SKIPPED: {} not found (the shared real meshes are absent)",
-            path.display()
-        );
+    let Some(path) = shared_mesh("vmtk-test-data/aorta-centerline.vtp") else {
         return;
-    }
+    };
     let g = read_vmtk_centerline(&path, 1e-3).unwrap();
     assert_eq!(g.branches.len(), 3);
     assert_eq!(g.branches[0].children, vec![1, 2]);
@@ -193,11 +186,10 @@ fn cli_centerline_extracts_from_a_shipped_mesh_and_refuses_a_closed_one() {
         endonav::geometry::centerline::read_centerline_json(&tmp.path().join("b.json")).unwrap();
     assert_eq!(g.branches.len(), 3);
     assert_eq!(g.leaves().len(), 2);
-    let closed = Path::new(SHARED).join("vmtk-test-data/aorta-surface.stl");
-    if !closed.exists() {
-        eprintln!("SKIPPED (closed mesh part): {} not found", closed.display());
+    // The closed-mesh half needs the shared aorta (the half above has run already).
+    let Some(closed) = shared_mesh("vmtk-test-data/aorta-surface.stl") else {
         return;
-    }
+    };
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_endonav"))
         .args(["mesh", "centerline"])
         .arg(&closed)
@@ -266,14 +258,9 @@ fn extraction_on_the_other_real_meshes_finds_one_branch_per_outlet() {
         "vampy/artery.vtp",
     ];
     for f in files {
-        let path = Path::new(SHARED).join(f);
-        if !path.exists() {
-            eprintln!(
-                "SKIPPED: {} not found (the shared real meshes are absent)",
-                path.display()
-            );
+        let Some(path) = shared_mesh(f) else {
             continue;
-        }
+        };
         let loaded = load_mesh(&path, Units::Mm).unwrap();
         let g = extract_centerline(&loaded.mesh, &loaded.loops, None).unwrap();
         assert_eq!(g.leaves().len(), 2, "{f}: one branch per outlet");

@@ -1,8 +1,6 @@
 //! Mesh loading, validation, `mesh info` and wall queries, on the real meshes in
 //! `../shared/meshes` (facts from its README) and on meshes built here.
 
-use std::path::PathBuf;
-
 use std::path::Path;
 
 use endonav::geometry::mesh::{
@@ -14,27 +12,19 @@ use endonav::math::Vec3;
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 
-/// The shared real-mesh folder, or `None` (after saying so loudly) when it is absent.
-fn shared(rel: &str) -> Option<PathBuf> {
-    let dir = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/meshes"));
-    if !dir.is_dir() {
-        eprintln!(
-            "SKIPPED: {} not found; real-mesh test not run",
-            dir.display()
-        );
-        return None;
-    }
-    Some(dir.join(rel))
-}
+use crate::common::shared_mesh as shared;
 
 #[test]
 fn vmtk_centerline_vtp_matches_its_csv_export() {
     // Expected values: aorta-centerline.from_vtp.csv, exported independently from the same file.
-    let Some(vtp) = shared("vmtk-test-data/aorta-centerline.vtp") else {
+    let (Some(vtp), Some(csv)) = (
+        shared("vmtk-test-data/aorta-centerline.vtp"),
+        shared("vmtk-test-data/aorta-centerline.from_vtp.csv"),
+    ) else {
         return;
     };
     let pd = read_vtk_polydata(&vtp).unwrap();
-    let csv = std::fs::read_to_string(vtp.with_file_name("aorta-centerline.from_vtp.csv")).unwrap();
+    let csv = std::fs::read_to_string(csv).unwrap();
     let radius = pd.point_array("MaximumInscribedSphereRadius").unwrap();
     assert_eq!(pd.lines.len(), 2);
     assert_eq!(pd.lines[0].len(), 211);
@@ -150,7 +140,7 @@ const TABLE: &[Row] = &[
 fn loader_reproduces_the_shared_meshes_readme_table() {
     for row in TABLE {
         let Some(path) = shared(row.file) else {
-            return;
+            continue;
         };
         let m = load_mesh(&path, Units::Mm).unwrap();
         let mut d: Vec<f64> = m.openings.iter().map(|o| o.diameter * 1e3).collect();
@@ -342,7 +332,7 @@ fn real_meshes_normals_point_into_the_lumen() {
     // openings' diameters (README table); outward normals would send the rays off the mesh.
     for row in TABLE {
         let Some(path) = shared(row.file) else {
-            return;
+            continue;
         };
         let m = VesselMesh::load(&path, Units::Mm).unwrap();
         let d = m.lumen_diameter.unwrap();
@@ -658,7 +648,7 @@ fn cached_queries_equal_cold_ones_on_real_meshes() {
     // from inside each inlet must get the same signed distance cached and cold.
     for row in TABLE.iter().filter(|r| !r.loops_mm.is_empty()) {
         let Some(path) = shared(row.file) else {
-            return;
+            continue;
         };
         let m = VesselMesh::load(&path, Units::Mm).unwrap();
         let inlet = &m.openings[m.largest_opening().unwrap()];
@@ -749,8 +739,10 @@ fn prepared_queries_are_exact_in_cells_and_certified_far() {
     let (with_cells, lowest) = mesh.cells().unwrap().coverage();
     assert_eq!(with_cells, mesh.triangle_count());
     assert_eq!(lowest, reach);
-    // 0.5 m / (1.5 mm / 4) + 1 balls.
-    assert_eq!(mesh.clearance_balls(), 1335);
+    // One ball at s = 0 and one every R/4 (R = 1.5 mm) after it, the last clamped to the end
+    // (clearance.rs, BALL_SPACING): 1 + ⌈0.5 m / 0.375 mm⌉ = 1 + ⌈1333.3⌉, all on the axis.
+    let spacing = endonav::geometry::mesh::BALL_SPACING * 1.5e-3;
+    assert_eq!(mesh.clearance_balls(), 1 + (0.5 / spacing).ceil() as usize);
     // At 10 cm/s along x (RK4-like: 4 points per 0.2 ms), the offset from the axis swinging
     // between the axis and 1.25 mm (robot resting on the wall) around the floor.
     let path = (0..20_000).map(|i| {
@@ -808,7 +800,7 @@ fn prepared_queries_are_exact_on_a_real_mesh() {
 }
 
 /// The real aorta (`vmtk-test-data/aorta-surface-open-ends.stl`, mm) as a mesh anatomy from a
-/// spec, or `None` (said loudly) when ../shared/meshes is absent.
+/// spec, or `None` when ../shared/meshes lacks it (see `common::shared`: a failure under CI).
 fn aorta_anatomy() -> Option<endonav::geometry::Anatomy> {
     use endonav::geometry::{Anatomy, AnatomySpec};
     let path = shared("vmtk-test-data/aorta-surface-open-ends.stl")?;

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use endonav::math::Vec3;
 use endonav::{Model, Simulation};
 
-use crate::common::{shared_meshes, spec};
+use crate::common::{shared_mesh, spec};
 use crate::controllers::autopilot_rate;
 
 fn mesh_layer(file: &Path, units: &str) -> String {
@@ -35,16 +35,16 @@ fn autopilot_reaches_random_targets_on_every_shipped_mesh() {
 /// aneurysm study's bifurcation and on the VMTK aorta (both in mm).
 #[test]
 fn autopilot_goes_from_the_inlet_to_each_outlet_of_real_meshes() {
-    let Some(shared) = shared_meshes() else {
-        return;
-    };
     for file in [
         "vmtk4aneurysms/aneurysm_model_healthy_vasculature.stl",
         "vmtk-test-data/aorta-surface-open-ends.stl",
     ] {
+        let Some(path) = shared_mesh(file) else {
+            continue;
+        };
         let base = format!(
             "{}[task]\nstart = \"auto\"\ntarget = \"auto\"\nduration = 5.0\n[controller]\nkind = \"autopilot\"\n",
-            mesh_layer(&shared.join(file), "mm")
+            mesh_layer(&path, "mm")
         );
         let model = Model::compile(&spec(&base)).unwrap();
         let graph = model.anatomy.centerline();
