@@ -121,7 +121,35 @@ fn passive_robot_rests_on_the_floor_with_contact_force_equal_to_weight() {
             "e = {e}: indentation {indentation} vs {expected}"
         );
         if e == 1.0 {
-            assert!((indentation - 0.51e-6).abs() < 0.01e-6, "{indentation}");
+            // The same rest indentation from Table I alone (elastic: K d^{3/2} = W_a + F_el):
+            // W_a = V(ρ − ρ_f) g (eq. 11–12), K = 4/3 E* √r (eq. 22–23), the contact pull
+            // F_el = q²/(4πεε₀r²) (eq. 20 at δ ≤ 0; ε = 74.2 is the crate's choice, spec.rs),
+            // d = 0.513 µm. Tolerance: at the final state the force balance along z is
+            // F_c = W_a + F_el + (F_total − F_d)_z, so F_c is within the residual
+            // |F_total,z| + |F_d,z| of the load, and d ∝ F_c^{2/3} within 2/3 of that
+            // relatively. The residual must be below 1e-9 of the load: the robot lands within
+            // ~20 ms (settling at ~0.1 m/s) and its ringing on the wall decays with the time
+            // constant 2m/(6πηrK) ≈ 33 ms of the Stokes damping, over 40 e-folds by 1.5 s.
+            // That makes 1e-9 a bound on d's relative error (float rounding: ~1e-15).
+            let pi = std::f64::consts::PI;
+            let (r, q, eps0) = (250e-6_f64, 1e-12, 8.854_187_812_8e-12);
+            let v = 4.0 / 3.0 * pi * r.powi(3);
+            let w_a = v * (0.8 * 7500.0 + 0.2 * 1500.0 - 1060.0) * 9.81;
+            let e_star = 1.0 / ((1.0 - 0.45f64.powi(2)) / 1e6 + (1.0 - 0.5f64.powi(2)) / 0.5e6);
+            let k_table = 4.0 / 3.0 * e_star * r.sqrt();
+            let f_el = q * q / (4.0 * pi * 74.2 * eps0 * r * r);
+            let rest = ((w_a + f_el) / k_table).powf(2.0 / 3.0);
+            // The breakdown at the final state (the last step's end).
+            let f = d.forces;
+            let residual = f.total.z.abs() + f.drag.z.abs();
+            assert!(
+                residual < 1e-9 * (w_a + f_el),
+                "not at rest: residual vertical force {residual} N"
+            );
+            assert!(
+                rel(indentation, rest) < 1e-9,
+                "indentation {indentation} vs Table I closed form {rest}"
+            );
         }
     }
 }

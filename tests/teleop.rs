@@ -123,8 +123,9 @@ fn sliders_clamp_to_their_ranges() {
 
 #[test]
 fn levitation_toggle_switches_the_models_levitation() {
-    // Off by default (spec actuation.levitation = false); on adds W_a/(τ_m V M_sat) ≈ 0.0522
-    // T/m to ∇B_z (DESIGN.md), off removes it again.
+    // Off by default (spec actuation.levitation = false); on adds W_a/(τ_m V M_sat) to ∇B_z,
+    // off removes it again. Closed form from Table I (eq. 11, 12, 15; V cancels):
+    // (ρ − ρ_f) g/(τ_m M_sat) with ρ = 0.8·7500 + 0.2·1500 = 0.0522402 T/m (DESIGN.md ≈ 0.0522).
     let (_, mut session, mut s) = setup();
     assert!(!s.levitation);
     assert_eq!(session.sim().model().levitation_gradient, 0.0);
@@ -132,7 +133,8 @@ fn levitation_toggle_switches_the_models_levitation() {
     apply(&mut s, &mut session);
     let lev = session.sim().model().levitation_gradient;
     assert!(session.sim().model().spec.actuation.levitation);
-    assert!((lev - 0.0522).abs() < 5e-4, "{lev}");
+    let closed = (0.8 * 7500.0 + 0.2 * 1500.0 - 1060.0) * 9.81 / (0.8 * 1.23e6);
+    assert!((lev - closed).abs() < 1e-12 * closed, "{lev} vs {closed}");
     let out = session.step(s.controls().command).unwrap().unwrap();
     assert_eq!(out.gradient.z, lev);
     s.toggle_levitation();
