@@ -3,8 +3,9 @@
 //! `cargo bench --bench steps`; the figures are also printed by `endonav bench`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use endonav::control::{Controller, SCENARIOS};
+use endonav::control::Controller;
 use endonav::mdp::{DatasetWriter, RecordSink};
+use endonav::task::SCENARIOS;
 use endonav::{Simulation, Spec};
 
 const STEPS: u64 = 20_000;
@@ -15,7 +16,7 @@ fn run(sim: &mut Simulation, c: &mut dyn Controller, sink: &mut dyn RecordSink) 
     for _ in 0..STEPS {
         let a = c.act(&obs);
         let out = sim.step(a).expect("bench step");
-        sink.record(&out).expect("bench write");
+        sink.record(out).expect("bench write");
         if out.terminated || out.truncated {
             obs = sim.reset(0);
         } else {

@@ -13,8 +13,9 @@
 
 use std::time::Instant;
 
-use endonav::control::{Controller, Scenario};
+use endonav::control::Controller;
 use endonav::mdp::{DatasetWriter, RecordSink};
+use endonav::task::Scenario;
 use endonav::{Simulation, Spec};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -64,7 +65,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         steps as f64 / wall,
         levels
     );
-    if let endonav::geometry::Anatomy::Mesh { mesh, .. } = &sim.model().anatomy {
+    if let endonav::geometry::Anatomy::Mesh { mesh, .. } = &sim.model().anatomy() {
         println!(
             "{} triangles, {} clearance balls, cells (count, min height): {:?}",
             mesh.triangle_count(),
@@ -97,7 +98,7 @@ fn run(
     for _ in 0..steps {
         let a = controller.act(&obs);
         let out = sim.step(a)?;
-        sink.record(&out)?;
+        sink.record(out)?;
         if out.terminated || out.truncated {
             add(&sim.data().wall_cache.levels);
             obs = sim.reset(0);

@@ -1,6 +1,7 @@
 //! Drive the robot upstream against the paper's pulsatile flow and check that it got there.
 
-use endonav::control::{Controller, Scenario};
+use endonav::control::Controller;
+use endonav::task::Scenario;
 use endonav::{Simulation, Spec};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

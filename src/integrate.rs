@@ -364,7 +364,8 @@ pub fn advance(ph: &Physics, data: &mut Data, gradient: &Vec3) -> u32 {
     let h = integ.dt / n as Real;
     let t0 = data.t;
     // k1 of the first sub-step: the stored evaluation with the new action's magnetic force.
-    let mut k1 = data.forces.total - data.forces[Law::Magnetic] + laws.fixed(Law::Magnetic, gradient);
+    let mut k1 =
+        data.forces.total - data.forces[Law::Magnetic] + laws.fixed(Law::Magnetic, gradient);
     let inv_m = 1.0 / integ.mass;
     let mut memo = FluidMemo::new(ph.flow);
     // The paper's uniform sinusoid in free flight: the stage velocities by rotation.
@@ -416,7 +417,8 @@ pub fn advance(ph: &Physics, data: &mut Data, gradient: &Vec3) -> u32 {
         data.wall = ph
             .anatomy
             .query_within(&data.position, reach, &mut data.wall_cache);
-        laws.contact.commit(-data.wall.gap(radius), &mut data.contact);
+        laws.contact
+            .commit(-data.wall.gap(radius), &mut data.contact);
         let u = match staged {
             Some((_, u_end)) => u_end,
             None => memo.velocity(ph.flow, &data.position, t_next),

@@ -62,13 +62,7 @@ impl Model {
             spec.fluid.viscosity,
         )?;
         let integrator = Integrator::compile(&spec.integrator, &laws, &flow);
-        let task = Task::compile(
-            &spec.task,
-            &spec.reward,
-            &anatomy,
-            r,
-            spec.integrator.dt,
-        )?;
+        let task = Task::compile(&spec.task, &spec.reward, &anatomy, r, spec.integrator.dt)?;
         let obstacles = ObstacleModel::compile(spec, &anatomy)?.map(Arc::new);
         laws.obstacle = obstacles.as_ref().map(|o| o.law);
         Ok(Self {

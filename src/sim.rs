@@ -246,7 +246,10 @@ impl Simulation {
         } else {
             0.0
         };
-        let f_obstacle = self.obstacles.as_ref().map(|_| d.forces[Law::Obstacle].norm());
+        let f_obstacle = self
+            .obstacles
+            .as_ref()
+            .map(|_| d.forces[Law::Obstacle].norm());
         let judged = m.task().judge(&Transition {
             d_prev,
             d_now,

@@ -320,7 +320,6 @@ pub enum PointKeyword {
     Random,
 }
 
-
 /// The episode: where the robot starts, where it should go, how long it may take.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]

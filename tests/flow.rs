@@ -5,9 +5,8 @@
 
 use std::f64::consts::{PI, TAU};
 
-use endonav::flow::{
-    Flow, FlowField, FlowSpec, ProfileKind, Split, TableQuantity, WaveformKind, haberman_sayre,
-};
+use endonav::flow::{Flow, FlowField, FlowSpec, ProfileKind, Split, TableQuantity, WaveformKind};
+use endonav::forces::haberman_sayre;
 use endonav::geometry::centerline::{Branch, CenterlineGraph};
 use endonav::math::Vec3;
 
@@ -600,24 +599,13 @@ fn bad_centerlines_and_splits_are_refused() {
 /// electrostatics off so that only drag and the flow act) released at rest `y0` off the axis
 /// of the paper's tube, in Poiseuille flow.
 fn passive_drift(y0: f64) -> f64 {
-    use endonav::{Model, Simulation, Spec};
+    use endonav::{Simulation, Spec};
     let toml = format!(
-        "[forces]\nweight = false\nelectrostatic = false\n[task]\nstart = [0.1, {y0}, 0.0015]\n"
+        "[forces]\nweight = false\nelectrostatic = false\n[task]\nstart = [0.1, {y0}, 0.0015]\n\
+         [flow]\nprofile = \"poiseuille\"\n"
     );
     let spec = Spec::from_toml_layers(&[("test", toml.as_str())]).unwrap();
-    let mut model = Model::compile(&spec).unwrap();
-    let flow_spec = FlowSpec {
-        profile: ProfileKind::Poiseuille,
-        ..spec.flow.clone()
-    };
-    model.flow = Flow::compile(
-        &flow_spec,
-        model.anatomy.centerline(),
-        spec.fluid.density,
-        spec.fluid.viscosity,
-    )
-    .unwrap();
-    let mut sim = Simulation::from_model(std::sync::Arc::new(model));
+    let mut sim = Simulation::new(&spec).unwrap();
     for _ in 0..500 {
         sim.step(Vec3::zeros()).unwrap();
     }

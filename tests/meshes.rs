@@ -589,7 +589,7 @@ fn mesh_anatomy_from_spec_detects_inside_outside_and_exits() {
     let inlet = &mesh.openings[mesh.largest_opening().unwrap()];
     assert!((anatomy.nominal_radius() - 15.46e-3 / 2.0).abs() < 0.01 * 15.46e-3);
     // The extracted centerline starts at the inlet (within a tenth of its radius).
-    let start = centerline.branches[0].points[0];
+    let start = centerline.graph().branches[0].points[0];
     assert!(
         (start - inlet.centre).norm() < 0.1 * 15.46e-3 / 2.0,
         "{start:?}"

@@ -47,7 +47,7 @@ fn autopilot_goes_from_the_inlet_to_each_outlet_of_real_meshes() {
             mesh_layer(&path, "mm")
         );
         let model = Model::compile(&spec(&base)).unwrap();
-        let graph = model.anatomy.centerline();
+        let graph = model.anatomy().centerline();
         let leaves: Vec<Vec3> = graph
             .branches
             .iter()

@@ -156,7 +156,7 @@ fn a_held_robot_is_pushed_downstream_and_the_cells_slowed() {
         // Every body touching the robot must be held back (slower than the flow along x).
         let p = out.position;
         for o in sim.obstacles() {
-            if (o.position - p).norm() < sim.model().radius + o.radius {
+            if (o.position - p).norm() < sim.model().radius() + o.radius {
                 touching_total += 1;
                 if o.velocity.x < u - 1e-9 {
                     slowed += 1;
@@ -188,7 +188,7 @@ fn dataset(s: &Spec) -> (Vec<u8>, Vec<Vec3>) {
     let mut w = DatasetWriter::with_obstacles(Vec::new(), true, s.obstacles.enabled()).unwrap();
     while !sim.done() {
         let out = sim.step(Vec3::new(-0.3, 0.0, 0.0)).expect("step");
-        w.record(&out).unwrap();
+        w.record(out).unwrap();
     }
     let pos = sim.obstacles().iter().map(|o| o.position).collect();
     (w.into_inner().unwrap(), pos)

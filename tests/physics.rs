@@ -1,6 +1,7 @@
 //! Physics against closed forms: derived constants, terminal velocity, sedimentation at rest,
 //! restitution of an impact, RK4 convergence order, the five scenarios.
 
+use endonav::forces::Law;
 use endonav::math::Vec3;
 use endonav::{Model, Spec};
 
@@ -16,24 +17,44 @@ fn rel(a: f64, b: f64) -> f64 {
 #[test]
 fn derived_constants_match_table_i() {
     let m = Model::compile(&Spec::default()).unwrap();
-    assert!(rel(m.volume, 6.545e-11) < 1e-3, "V = {}", m.volume);
-    assert!(rel(m.density, 6300.0) < 1e-12, "rho = {}", m.density);
-    assert!(rel(m.mass, 4.123e-7) < 1e-3, "m = {}", m.mass);
-    assert!(rel(-m.weight.z, 3.364e-6) < 1e-3, "W_a = {}", m.weight.z);
-    assert!(m.weight.x == 0.0 && m.weight.y == 0.0);
     assert!(
-        rel(m.capacity, 6.440e-5) < 1e-3,
-        "capacity = {}",
-        m.capacity
+        rel(m.robot().volume, 6.545e-11) < 1e-3,
+        "V = {}",
+        m.robot().volume
     );
-    assert!(rel(m.e_star, 4.353e5) < 1e-3, "E* = {}", m.e_star);
     assert!(
-        rel(m.contact.stiffness, 9176.0) < 1e-3,
+        rel(m.robot().density, 6300.0) < 1e-12,
+        "rho = {}",
+        m.robot().density
+    );
+    assert!(
+        rel(m.robot().mass, 4.123e-7) < 1e-3,
+        "m = {}",
+        m.robot().mass
+    );
+    assert!(
+        rel(-m.laws().weight.z, 3.364e-6) < 1e-3,
+        "W_a = {}",
+        m.laws().weight.z
+    );
+    assert!(m.laws().weight.x == 0.0 && m.laws().weight.y == 0.0);
+    assert!(
+        rel(m.laws().capacity, 6.440e-5) < 1e-3,
+        "capacity = {}",
+        m.laws().capacity
+    );
+    assert!(
+        rel(m.laws().e_star, 4.353e5) < 1e-3,
+        "E* = {}",
+        m.laws().e_star
+    );
+    assert!(
+        rel(m.laws().contact.stiffness, 9176.0) < 1e-3,
         "K = {}",
-        m.contact.stiffness
+        m.laws().contact.stiffness
     );
     // The levitating gradient W_a / capacity ≈ 0.0522 T/m (DESIGN.md).
-    assert!(rel(-m.weight.z / m.capacity, 0.0522) < 2e-3);
+    assert!(rel(-m.laws().weight.z / m.laws().capacity, 0.0522) < 2e-3);
 }
 
 /// Still fluid, levitation on, constant ∇B_x = 0.05 T/m: the velocity tends to the positive
@@ -55,7 +76,7 @@ image = "paper"
 "#);
     let mut last = None;
     while !s.done() {
-        last = Some(s.step(Vec3::new(0.05, 0.0, 0.0)).unwrap());
+        last = Some(*s.step(Vec3::new(0.05, 0.0, 0.0)).unwrap());
     }
     let out = last.unwrap();
     let pi = std::f64::consts::PI;
@@ -90,9 +111,9 @@ fn passive_robot_rests_on_the_floor_with_contact_force_equal_to_weight() {
         }
         let m = s.model();
         let d = s.data();
-        let w = -m.weight.z;
-        let el = m.electrostatic.strength / (m.radius * m.radius);
-        let fc = d.forces.contact.norm();
+        let w = -m.laws().weight.z;
+        let el = m.laws().electrostatic.strength / (m.radius() * m.radius());
+        let fc = d.forces[Law::Contact].norm();
         assert!(rel(fc, w) < 5e-3, "e = {e}: F_c = {fc}, W_a = {w}");
         assert!(
             d.velocity.z.abs() < 1e-5,
@@ -107,7 +128,7 @@ fn passive_robot_rests_on_the_floor_with_contact_force_equal_to_weight() {
         // Indentation: (W/K)^(2/3) when elastic; otherwise on the unloading branch from the
         // recorded maximum indentation d_m: d = d_0 + (d_m − d_0)(W/F_m)^(2/3), d_0 = d_m(1 − e²).
         let load = w + el;
-        let k = m.contact.stiffness;
+        let k = m.laws().contact.stiffness;
         let indentation = -d.forces.gap;
         let expected = if e == 1.0 {
             (load / k).powf(2.0 / 3.0)
@@ -141,7 +162,7 @@ fn passive_robot_rests_on_the_floor_with_contact_force_equal_to_weight() {
             let rest = ((w_a + f_el) / k_table).powf(2.0 / 3.0);
             // The breakdown at the final state (the last step's end).
             let f = d.forces;
-            let residual = f.total.z.abs() + f.drag.z.abs();
+            let residual = f.total.z.abs() + f[Law::Drag].z.abs();
             assert!(
                 residual < 1e-9 * (w_a + f_el),
                 "not at rest: residual vertical force {residual} N"
@@ -242,7 +263,7 @@ duration = 0.04
 }
 
 fn scenario(name: &str) -> Vec<endonav::StepOutcome> {
-    let preset = endonav::control::Scenario::find(name).unwrap();
+    let preset = endonav::task::Scenario::find(name).unwrap();
     let spec = Spec::from_toml_layers(&[("preset", preset.toml)]).unwrap();
     let mut s = endonav::Simulation::new(&spec).unwrap();
     let mut c = spec.controller.scripted();
@@ -250,7 +271,7 @@ fn scenario(name: &str) -> Vec<endonav::StepOutcome> {
     let mut outs = Vec::new();
     while !s.done() {
         let a = endonav::control::Controller::act(&mut c, &obs);
-        outs.push(s.step(a).unwrap());
+        outs.push(*s.step(a).unwrap());
         obs = s.observation();
     }
     outs
@@ -274,7 +295,7 @@ fn upstream_moves_against_the_flow() {
     );
     assert!(
         outs.iter()
-            .filter(|o| o.forces.contact.norm() > 0.0)
+            .filter(|o| o.forces[Law::Contact].norm() > 0.0)
             .count()
             > outs.len() / 2
     );
@@ -288,7 +309,7 @@ fn levitation_reaches_the_upper_wall() {
     let top = outs.iter().map(|o| o.position.z).fold(f64::MIN, f64::max);
     assert!(top > 3e-3 - 250e-6 - 1e-6, "top z = {top}");
     let last = outs.last().unwrap();
-    assert!(last.forces.contact.norm() > 0.0 && last.forces.normal.z < -0.99);
+    assert!(last.forces[Law::Contact].norm() > 0.0 && last.forces.normal.z < -0.99);
 }
 
 /// Section V-C: lateral moves in y; multiaxial in all three.

@@ -10,8 +10,10 @@
 //! to the drag's deceleration (see row 2).
 
 use endonav::Simulation;
+use endonav::actuation::Action;
 use endonav::flow::FlowField;
 use endonav::forces::ContactState;
+use endonav::forces::Law;
 use endonav::math::Vec3;
 
 use crate::common::sim;
@@ -180,7 +182,7 @@ fn rounding_of_progress(p: &Vec3, v: &Vec3) -> f64 {
 /// Places the robot at time `t` \[s\] in state (`p`, `v`) with no contact memory, and resets
 /// the distance the next step's progress is measured from.
 fn place(s: &mut Simulation, t: f64, p: Vec3, v: Vec3) {
-    let dt = s.model().dt;
+    let dt = s.model().dt();
     let d = s.data_mut();
     d.step = (t / dt).round() as u64;
     d.t = d.step as f64 * dt;
@@ -193,7 +195,7 @@ fn place(s: &mut Simulation, t: f64, p: Vec3, v: Vec3) {
 /// A long episode (Table II's rows are at t ≈ 20–29 s, past the default 5 s limit).
 fn long_sim() -> Simulation {
     let s = sim("[task]\nduration = 60.0\n");
-    assert_eq!(s.model().dt, DT);
+    assert_eq!(s.model().dt(), DT);
     assert_eq!(s.data().target, target());
     s
 }
@@ -206,7 +208,7 @@ fn v_fluid_column_matches_all_three_rows() {
     for (t, v) in [(28.43, 0.13996), (29.3344, 0.15721), (20.9128, 0.13384)] {
         let u = s
             .model()
-            .flow
+            .flow()
             .velocity(&Vec3::new(0.2, 0.0, 0.0015), t)
             .norm();
         assert!((u - v).abs() < 1e-5, "t = {t}: {u} vs {v}");
@@ -236,7 +238,7 @@ fn gradient_column_against_the_levitation_gradient() {
     let rho = TAU_M * RHO_M + (1.0 - TAU_M) * RHO_POLY;
     assert!((levitation - (rho - RHO_F) * G / (TAU_M * M_SAT)).abs() < 1e-15);
     let s = sim("[actuation]\nlevitation = true\n");
-    let model = s.model().levitation_gradient;
+    let model = s.model().coils().levitation_gradient;
     assert!(
         (model - levitation).abs() < 1e-12 * levitation,
         "{model} vs {levitation}"
@@ -254,7 +256,7 @@ fn gradient_column_against_the_levitation_gradient() {
     // The table's actions are applied as they are (below the 1 T/m coil limit, Section IV).
     let mut s = long_sim();
     let action = Vec3::new(0.0, -0.3, table);
-    let out = s.step_applied(action).unwrap();
+    let out = *s.step(Action::Applied(action)).unwrap();
     assert_eq!(out.gradient, action);
 }
 
@@ -290,7 +292,7 @@ fn row_1_contact_penalty_is_the_hertz_closed_form_within_the_rounding() {
         place(&mut s, 28.43, Vec3::new(0.11604, y, z), v);
         let f = s.forward();
         assert!(f.gap < 0.0, "in contact at y = {y}, z = {z}");
-        W_CONTACT * f.contact.norm()
+        W_CONTACT * f[Law::Contact].norm()
     };
     // The rounded point and the two extreme corners of the rounding box.
     let (y, z) = (-0.00128, 0.00151);
@@ -360,7 +362,7 @@ fn row_2_no_contact_and_its_reward_is_5000_delta_d() {
     s.data_mut().gradient = grad;
     let f = s.forward();
     assert!((f.gap - g).abs() < 1e-12, "gap {} vs {g}", f.gap);
-    assert_eq!(f.contact, Vec3::zeros());
+    assert_eq!(f[Law::Contact], Vec3::zeros());
     assert!((f.fluid_velocity.x - u).abs() < HALF_UNIT);
     // The table's reward against the state (no contact term, no bonus: d_target = 0.2232).
     let d = (p - target).norm();
@@ -374,10 +376,10 @@ fn row_2_no_contact_and_its_reward_is_5000_delta_d() {
         W_PROGRESS * back
     );
     // The program's step from that state.
-    let out = s.step_applied(grad).unwrap();
+    let out = *s.step(Action::Applied(grad)).unwrap();
     assert!(!out.terminated && !out.truncated);
     assert_eq!(out.gradient, grad);
-    assert!(out.forces.gap > 0.0 && out.forces.contact == Vec3::zeros());
+    assert!(out.forces.gap > 0.0 && out.forces[Law::Contact] == Vec3::zeros());
     assert!((out.d_target_prev - d).abs() < 1e-15);
     let delta = out.d_target_prev - out.d_target;
     assert!(
@@ -404,7 +406,7 @@ fn row_2_no_contact_and_its_reward_is_5000_delta_d() {
     // The program's acceleration is taken at the rounded velocity.
     let at_rounded = bounds.accel_per_speed * 3f64.sqrt() * HALF_UNIT;
     let tol = bounds.jerk * DT / 3.0 + rounding + curvature + at_rounded;
-    let program = -x_hat.dot(&(f.total / s.model().mass));
+    let program = -x_hat.dot(&(f.total / s.model().robot().mass));
     eprintln!(
         "row 2: table 5000Δd {reward} vs {:.6} ± {:.6}; program {:.6} vs {:.6} ± {:.6}; \
          acceleration toward the target: table {implied:.3} ± {tol:.3}, program {program:.3} m/s²",
@@ -471,11 +473,11 @@ fn row_3_reaching_the_target_pays_the_bonus_plus_progress_and_ends_the_episode()
     // The program's arriving step.
     let mut s = long_sim();
     place(&mut s, t - DT, start, v);
-    let out = s.step_applied(grad).unwrap();
+    let out = *s.step(Action::Applied(grad)).unwrap();
     assert!(out.d_target_prev > TARGET_RADIUS, "{}", out.d_target_prev);
     assert!(out.d_target < TARGET_RADIUS, "{}", out.d_target);
     assert!(out.terminated && !out.truncated);
-    assert_eq!(out.forces.contact, Vec3::zeros());
+    assert_eq!(out.forces[Law::Contact], Vec3::zeros());
     let delta = out.d_target_prev - out.d_target;
     assert!(
         (out.reward - (BONUS + W_PROGRESS * delta)).abs() <= 1e-9,
@@ -500,7 +502,7 @@ fn row_3_reaching_the_target_pays_the_bonus_plus_progress_and_ends_the_episode()
         out.d_target
     );
     assert!(
-        s.step_applied(grad).is_err(),
+        s.step(Action::Applied(grad)).is_err(),
         "an ended episode refuses steps"
     );
 }

@@ -112,7 +112,7 @@ fn sliders_clamp_to_their_ranges() {
     // stays within RTF_RANGE, non-finite input is ignored.
     let (m, _, mut s) = setup();
     s.set_magnitude(3.0);
-    assert_eq!(s.magnitude, m.max_gradient);
+    assert_eq!(s.magnitude, m.coils().max_gradient);
     s.set_real_time_factor(1e9);
     assert_eq!(s.real_time_factor, endonav::teleop::RTF_RANGE.1);
     s.set_real_time_factor(f64::NAN);
@@ -128,18 +128,18 @@ fn levitation_toggle_switches_the_models_levitation() {
     // (ρ − ρ_f) g/(τ_m M_sat) with ρ = 0.8·7500 + 0.2·1500 = 0.0522402 T/m (DESIGN.md ≈ 0.0522).
     let (_, mut session, mut s) = setup();
     assert!(!s.levitation);
-    assert_eq!(session.sim().model().levitation_gradient, 0.0);
+    assert_eq!(session.sim().model().coils().levitation_gradient, 0.0);
     s.toggle_levitation();
     apply(&mut s, &mut session);
-    let lev = session.sim().model().levitation_gradient;
-    assert!(session.sim().model().spec.actuation.levitation);
+    let lev = session.sim().model().coils().levitation_gradient;
+    assert!(session.sim().model().spec().actuation.levitation);
     let closed = (0.8 * 7500.0 + 0.2 * 1500.0 - 1060.0) * 9.81 / (0.8 * 1.23e6);
     assert!((lev - closed).abs() < 1e-12 * closed, "{lev} vs {closed}");
     let out = session.step(s.controls().command).unwrap().unwrap();
     assert_eq!(out.gradient.z, lev);
     s.toggle_levitation();
     apply(&mut s, &mut session);
-    assert_eq!(session.sim().model().levitation_gradient, 0.0);
+    assert_eq!(session.sim().model().coils().levitation_gradient, 0.0);
     let out = session.step(s.controls().command).unwrap().unwrap();
     assert_eq!(out.gradient.z, 0.0);
 }
@@ -194,7 +194,7 @@ fn export_writes_a_run_folder_with_one_row_per_step() {
     assert_eq!(t.len(), 1234);
     for (i, ti) in t.iter().enumerate() {
         assert!(
-            (ti - (i + 1) as f64 * m.dt).abs() < 1e-12,
+            (ti - (i + 1) as f64 * m.dt()).abs() < 1e-12,
             "row {i}: t = {ti}"
         );
     }
@@ -244,7 +244,7 @@ fn the_simulation_thread_records_every_step() {
     assert_eq!(t.len(), session.record().len());
     for (i, ti) in t.iter().enumerate() {
         assert!(
-            (ti - (i + 1) as f64 * m.dt).abs() < 1e-12,
+            (ti - (i + 1) as f64 * m.dt()).abs() < 1e-12,
             "row {i}: t = {ti}"
         );
     }

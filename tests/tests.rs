@@ -5,6 +5,7 @@ mod centerlines;
 mod cli;
 mod common;
 mod controllers;
+mod digests;
 mod flow;
 mod generate;
 mod meshes;

@@ -2,16 +2,15 @@
 //!
 //! Two classes, both thin: [`Sim`] (one simulation, for `endonav.VesselNavEnv`) and [`VecSim`]
 //! (N simulations over one shared compiled model, stepped in parallel with the GIL released,
-//! for `endonav.VesselNavVectorEnv`). The observation is `endonav::export::observation` — the
-//! very vector the `.npz` export writes — so environment and datasets agree.
+//! for `endonav.VesselNavVectorEnv`). The observation is `endonav::task::Observation::vector` —
+//! the very vector the `.npz` export writes — so environment and datasets agree.
 //!
 //! Arrays cross the boundary as little-endian f64 `bytes` (wrapped by `numpy.frombuffer` on the
 //! Python side), which keeps the module free of the numpy C API and abi3-compatible.
 
 use std::sync::Arc;
 
-use endonav::control::Scenario;
-use endonav::export::{OBS_DIM, OBSERVATION_NAMES, observation};
+use endonav::task::{OBS_DIM, OBSERVATION_NAMES, Scenario};
 use endonav::math::Vec3;
 use endonav::{Model, Simulation, Spec};
 use pyo3::create_exception;
@@ -29,16 +28,7 @@ create_exception!(
 
 /// The observation of the simulation's current state (`docs/python.md`).
 fn obs_of(sim: &Simulation) -> [f64; OBS_DIM] {
-    let d = sim.data();
-    observation(
-        sim.model(),
-        d.t,
-        &d.position,
-        &d.velocity,
-        d.forces.fluid_velocity.norm(),
-        &d.gradient,
-        &d.target,
-    )
+    sim.observation().vector(sim.model().anatomy())
 }
 
 /// Prefix of a layer origin naming the spec file it was read from (python/endonav/_spec.py).
@@ -50,7 +40,7 @@ fn compile(scenario: Option<&str>, layers: &[(String, String)]) -> PyResult<Arc<
     let mut all: Vec<(String, String)> = Vec::new();
     if let Some(name) = scenario {
         let s = Scenario::find(name).ok_or_else(|| {
-            let names: Vec<_> = endonav::control::SCENARIOS.iter().map(|s| s.name).collect();
+            let names: Vec<_> = endonav::task::SCENARIOS.iter().map(|s| s.name).collect();
             PyValueError::new_err(format!(
                 "unknown scenario `{name}` (known: {})",
                 names.join(", ")
@@ -154,7 +144,7 @@ impl Sim {
     ) -> PyResult<(Vec<f64>, f64, bool, bool, bool, f64, f64)> {
         let sim = &mut self.sim;
         let out = py
-            .detach(|| sim.step(Vec3::from(action)))
+            .detach(|| sim.step(Vec3::from(action)).copied())
             .map_err(step_error)?;
         Ok((
             obs_of(sim).to_vec(),
@@ -188,25 +178,25 @@ impl Sim {
     /// The coil limit \[T/m\].
     #[getter]
     fn max_gradient(&self) -> f64 {
-        self.sim.model().max_gradient
+        self.sim.model().coils().max_gradient
     }
 
     /// The logged step \[s\].
     #[getter]
     fn dt(&self) -> f64 {
-        self.sim.model().dt
+        self.sim.model().dt()
     }
 
     /// Steps until the time limit.
     #[getter]
     fn max_steps(&self) -> u64 {
-        self.sim.model().max_steps
+        self.sim.model().task().max_steps
     }
 
     /// The complete resolved spec as TOML.
     #[getter]
     fn spec_toml(&self) -> String {
-        self.sim.model().spec.to_toml()
+        self.sim.model().spec().to_toml()
     }
 }
 
@@ -374,7 +364,7 @@ impl VecSim {
     /// The coil limit \[T/m\].
     #[getter]
     fn max_gradient(&self) -> f64 {
-        self.sims[0].model().max_gradient
+        self.sims[0].model().coils().max_gradient
     }
 }
 
@@ -401,7 +391,7 @@ fn export_npz(
 /// The scenario presets: `(name, summary)`.
 #[pyfunction]
 fn scenarios() -> Vec<(&'static str, &'static str)> {
-    endonav::control::SCENARIOS
+    endonav::task::SCENARIOS
         .iter()
         .map(|s| (s.name, s.summary))
         .collect()

@@ -283,7 +283,7 @@ spec.anatomy.axis_z = 2e-3
             p.episodes[6].spec, 2,
             "d4 × passive is the third distinct spec"
         );
-        assert!((p.models[2].anatomy.nominal_radius() - 2e-3).abs() < 1e-15);
+        assert!((p.models[2].anatomy().nominal_radius() - 2e-3).abs() < 1e-15);
         // Planning twice gives the same ids and hashes (deterministic).
         let q = plan(TWO_BY_TWO).unwrap();
         assert_eq!(p.episodes, q.episodes);

@@ -3,8 +3,8 @@
 use std::time::Instant;
 
 use endonav::Simulation;
-use endonav::task::SCENARIOS;
 use endonav::mdp::{DatasetWriter, RecordSink, run_episode};
+use endonav::task::SCENARIOS;
 
 use crate::cli::run::resolve_spec;
 

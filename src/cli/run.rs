@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use anyhow::Context;
-use endonav::task::Scenario;
 use endonav::mdp::{RunOptions, Summary, write_run};
+use endonav::task::Scenario;
 use endonav::{Model, Spec};
 
 use crate::cli::BadInput;

@@ -6,8 +6,8 @@ use rand_distr::{Distribution, StandardNormal};
 
 use crate::actuation::Action;
 use crate::control::{Autopilot, Controller};
-use crate::task::Observation;
 use crate::math::{Real, Vec3};
+use crate::task::Observation;
 
 /// The kind of noise.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]

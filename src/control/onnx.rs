@@ -14,9 +14,9 @@ use tract_onnx::prelude::*;
 use crate::actuation::Action;
 use crate::control::Controller;
 use crate::error::SpecError;
-use crate::task::{OBS_DIM, Observation};
 use crate::math::Vec3;
 use crate::model::Model;
+use crate::task::{OBS_DIM, Observation};
 
 type Plan = TypedRunnableModel<TypedModel>;
 

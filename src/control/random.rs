@@ -5,8 +5,8 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::actuation::Action;
 use crate::control::Controller;
-use crate::task::Observation;
 use crate::math::{Real, Vec3};
+use crate::task::Observation;
 
 /// Each component uniform in [−`max`, `max`] \[T/m\], redrawn every `hold` \[s\].
 #[derive(Clone, Debug)]

@@ -4,9 +4,9 @@ use std::path::Path;
 
 use crate::actuation::Action;
 use crate::control::Controller;
-use crate::task::Observation;
 use crate::error::SpecError;
 use crate::math::Vec3;
+use crate::task::Observation;
 
 /// Replays row k's `grad_bx, grad_by, grad_bz` on step k, as the applied gradient (the
 /// levitation toggle is not added again). After the last row: zero gradient.

@@ -2,8 +2,8 @@
 
 use crate::actuation::Action;
 use crate::control::Controller;
-use crate::task::Observation;
 use crate::math::{Real, Vec3};
+use crate::task::Observation;
 
 /// Holds `gradient[i]` from `times[i]` until the next time \[s\], \[T/m\].
 #[derive(Clone, Debug, PartialEq)]

@@ -245,7 +245,7 @@ impl Flow {
 
     /// Local lumen radius R \[m\] at `p` from the centerline (blended across junctions like
     /// the velocity); the tube radius for the uniform tube. With the robot radius r, the
-    /// confinement λ = r/R feeds [`crate::flow::haberman_sayre`].
+    /// confinement λ = r/R feeds [`crate::forces::haberman_sayre`].
     pub fn local_radius(&self, p: &Vec3) -> f64 {
         match self {
             Flow::Uniform { radius, .. } => *radius,

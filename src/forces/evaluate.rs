@@ -94,3 +94,118 @@ pub fn stage_total(laws: &ForceLaws, s: &Sample, fixed: &Vec3) -> Vec3 {
     }
     f
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::forces::{ContactLaw, ObstacleContactLaw};
+    use crate::spec::Spec;
+    use rand::{Rng, SeedableRng};
+
+    /// The laws of the default spec with only the laws in `on` switched on (the obstacle law
+    /// is on when it is listed).
+    fn laws_with(on: &[Law]) -> ForceLaws {
+        let mut spec = Spec::default();
+        let f = &mut spec.forces;
+        f.magnetic = on.contains(&Law::Magnetic);
+        f.drag = on.contains(&Law::Drag);
+        f.weight = on.contains(&Law::Weight);
+        f.electrostatic = on.contains(&Law::Electrostatic);
+        f.contact = on.contains(&Law::Contact);
+        let obstacle = on
+            .contains(&Law::Obstacle)
+            .then(|| ObstacleContactLaw::new(1e6, 0.45, 250e-6, 26e3, 0.5, 3.02e-6));
+        ForceLaws::compile(&spec, 1.5e-3, obstacle)
+    }
+
+    /// A state near, on or into the wall, moving in flowing blood, with a body or two near.
+    fn sample_parts(
+        rng: &mut impl Rng,
+        law: &ContactLaw,
+    ) -> (Vec3, Vec3, Vec3, Vec3, WallSample, ContactState) {
+        let mut v3 = |s: f64| {
+            Vec3::new(
+                rng.random_range(-s..s),
+                rng.random_range(-s..s),
+                rng.random_range(-s..s),
+            )
+        };
+        let (p, v, g, u) = (v3(1e-3), v3(0.2), v3(1.0), v3(0.15));
+        let n = v3(1.0).normalize();
+        let wall = WallSample {
+            distance: 250e-6 + rng.random_range(-30e-6..300e-6),
+            normal: n,
+            closest: p - n * 250e-6,
+            far: false,
+        };
+        let dm = rng.random_range(0.0..40e-6);
+        let contact = ContactState {
+            max_indentation: dm,
+            max_force: law.hertz(dm),
+        };
+        (p, v, g, u, wall, contact)
+    }
+
+    /// The integrator's totals against the breakdown's parts: for each law alone, the RK4
+    /// stage total ([`stage_total`]) and the breakdown total are exactly that law's force; with
+    /// every law on, the stage total is bit for bit the breakdown's parts summed with the fixed
+    /// ones first, and both totals equal the sum of the parts up to rounding.
+    #[test]
+    fn the_integrators_totals_are_the_sum_of_the_breakdown() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(14);
+        let mut cases: Vec<Vec<Law>> = Law::ALL.iter().map(|&l| vec![l]).collect();
+        cases.push(Law::ALL.to_vec());
+        for on in cases {
+            let laws = laws_with(&on);
+            let mut nonzero = 0;
+            for _ in 0..2000 {
+                let (p, v, g, u, wall, contact) = sample_parts(&mut rng, &laws.contact);
+                let near = [
+                    NearObstacle {
+                        id: 0,
+                        position: p + Vec3::new(252e-6, 0.0, 0.0),
+                        velocity: Vec3::new(0.01, 0.0, 0.0),
+                    },
+                    NearObstacle {
+                        id: 1,
+                        position: p + Vec3::new(0.0, -251e-6, 1e-6),
+                        velocity: Vec3::zeros(),
+                    },
+                ];
+                let s = Sample {
+                    position: &p,
+                    velocity: &v,
+                    gradient: &g,
+                    fluid_velocity: &u,
+                    wall: &wall,
+                    lumen_radius: f64::NAN,
+                    contact: &contact,
+                    obstacles: &near,
+                    obstacle_dt: rng.random_range(0.0..2e-4),
+                };
+                let f = evaluate(&laws, &s);
+                let fixed = laws.fixed_sum(&g);
+                let stage = stage_total(&laws, &s, &fixed);
+                assert_eq!(stage, f.sum_after(&fixed), "{on:?}");
+                let mut plain = Vec3::zeros();
+                let mut scale = 0.0;
+                for law in Law::ALL {
+                    plain += f[law];
+                    scale += f[law].norm();
+                    if !on.contains(&law) {
+                        assert_eq!(f[law], Vec3::zeros(), "{law:?} is off");
+                    }
+                }
+                if on.len() == 1 {
+                    assert_eq!(f.total, f[on[0]], "{on:?}");
+                    assert_eq!(stage, f[on[0]], "{on:?}");
+                }
+                assert!((f.total - plain).norm() <= 1e-15 * scale, "{on:?}");
+                assert!((stage - plain).norm() <= 1e-15 * scale, "{on:?}");
+                nonzero += usize::from(f.total != Vec3::zeros());
+            }
+            // Every law acts in some of the samples (contact and obstacles only when touching).
+            assert!(nonzero > 100, "{on:?}: {nonzero}");
+        }
+    }
+}

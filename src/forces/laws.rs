@@ -110,7 +110,9 @@ impl ForceLaws {
     pub fn force(&self, law: Law, s: &Sample, gap: Real) -> Vec3 {
         match law {
             Law::Magnetic | Law::Weight => self.fixed(law, s.gradient),
-            Law::Drag => self.drag.force(&(s.velocity - s.fluid_velocity), s.lumen_radius),
+            Law::Drag => self
+                .drag
+                .force(&(s.velocity - s.fluid_velocity), s.lumen_radius),
             Law::Electrostatic => self.electrostatic.force(gap, &s.wall.normal),
             Law::Contact => {
                 if gap < 0.0 {

@@ -36,10 +36,7 @@ pub fn write_run(
     let file = AtomicFile::create(&path)?;
     let obstacles = sim.model().obstacles().is_some();
     let mut writer = DatasetWriter::with_obstacles(file, opts.extended, obstacles)?;
-    let csv_every = sim
-        .model()
-        .obstacles()
-        .map_or(0, |o| o.spec.csv_every);
+    let csv_every = sim.model().obstacles().map_or(0, |o| o.spec.csv_every);
     let result = if csv_every == 0 {
         run_episode(&mut sim, controller, opts.seed, &mut writer)?
     } else {

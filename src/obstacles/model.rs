@@ -6,9 +6,9 @@ use std::sync::Arc;
 use rapier3d_f64::prelude::SharedShape;
 
 use crate::error::SpecError;
+use crate::forces::ObstacleContactLaw;
 use crate::geometry::Anatomy;
 use crate::math::{Real, Vec3, to_parry};
-use crate::forces::ObstacleContactLaw;
 use crate::obstacles::{ObstacleGeometry, ObstacleSpec, ObstacleWall};
 use crate::spec::Spec;
 

@@ -7,8 +7,8 @@
 //! position `p0` at the rapier step, and since then it moved at most `v_max · (t − t0)` and the
 //! robot `|p − p0|`.
 
-use crate::math::{Real, Vec3};
 use crate::forces::NearObstacle;
+use crate::math::{Real, Vec3};
 use crate::obstacles::ObstacleState;
 
 /// Candidate bodies for the robot–obstacle contact and the nearest-obstacle distance.

@@ -11,11 +11,11 @@ use rand_chacha::ChaCha8Rng;
 use rapier3d_f64::prelude::RigidBodyHandle;
 
 use crate::flow::FlowField;
+use crate::forces::NearObstacle;
 use crate::math::{MIN_VAL, Real, Vec3};
 use crate::obstacles::near::{NearCache, scan};
 use crate::obstacles::rapier_set::RapierSet;
 use crate::obstacles::wall::SegmentRef;
-use crate::forces::NearObstacle;
 use crate::obstacles::{LumenCheck, ObstacleModel};
 
 /// Newton iterations of the implicit robot-contact solve (converges in 3–5).

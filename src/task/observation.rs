@@ -126,6 +126,10 @@ mod tests {
         assert!((o[15] - 1.0).abs() < 1e-15, "tangent along +x");
         assert!((o[18] - 1.5e-3).abs() < 1e-15, "lumen radius D/2");
         let expected_gap = 1.5e-3 - 0.5e-3 - r;
-        assert!((o[19] - expected_gap).abs() < 1e-12, "{} vs {expected_gap}", o[19]);
+        assert!(
+            (o[19] - expected_gap).abs() < 1e-12,
+            "{} vs {expected_gap}",
+            o[19]
+        );
     }
 }

@@ -180,13 +180,13 @@ mod tests {
         // Every vertex is on the analytic wall: distance to the axis (y = 0, z = 1.5 mm) is
         // the radius 1.5 mm (Table I: D = 3 mm).
         let m = Model::compile(&Spec::default()).unwrap();
-        let segs = anatomy_wireframe(&m.anatomy);
+        let segs = anatomy_wireframe(m.anatomy());
         assert!(!segs.is_empty());
         for p in segs.iter().flatten() {
             let r = (p.y.powi(2) + (p.z - 1.5e-3).powi(2)).sqrt();
             assert!((r - 1.5e-3).abs() < 1e-12, "{r}");
         }
-        let (lo, hi) = anatomy_bounds(&m.anatomy);
+        let (lo, hi) = anatomy_bounds(m.anatomy());
         assert!((hi.x - lo.x - 0.5).abs() < 1e-12);
     }
 

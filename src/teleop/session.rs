@@ -158,8 +158,8 @@ mod tests {
         s.set_levitation(true).unwrap();
         assert_eq!(s.sim().data().position, before);
         assert_eq!(s.sim().data().step, 10);
-        assert!((s.sim().model().levitation_gradient - 0.0522).abs() < 1e-3);
+        assert!((s.sim().model().coils().levitation_gradient - 0.0522).abs() < 1e-3);
         let out = s.step(Vec3::zeros()).unwrap().unwrap();
-        assert!((out.gradient.z - s.sim().model().levitation_gradient).abs() < 1e-15);
+        assert!((out.gradient.z - s.sim().model().coils().levitation_gradient).abs() < 1e-15);
     }
 }

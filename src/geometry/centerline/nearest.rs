@@ -12,7 +12,9 @@
 //! direction d_i of length L_i, the point p has axial coordinate a = (p − P_i)·d_i, foot
 //! parameter x = clamp(a, 0, L_i) and squared distance |p − P_i − d_i x|².
 
-use crate::geometry::centerline::{AxialChunks, CenterlineGraph, CenterlineProjection, SegmentGrid};
+use crate::geometry::centerline::{
+    AxialChunks, CenterlineGraph, CenterlineProjection, SegmentGrid,
+};
 use crate::math::{MIN_VAL, Real, Vec3};
 
 /// Chunk straightness, as a fraction of the branch's smallest radius \[-\]: a bound excludes
