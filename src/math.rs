@@ -45,6 +45,19 @@ pub fn is_finite(v: &Vec3) -> bool {
     v.x.is_finite() && v.y.is_finite() && v.z.is_finite()
 }
 
+/// A unit vector perpendicular to the unit vector `t` (the z axis made orthogonal to `t`, or
+/// the x axis when `t` is nearly along z).
+#[inline]
+pub fn perpendicular(t: &Vec3) -> Vec3 {
+    let a = if t.z.abs() < 0.9 {
+        Vec3::z()
+    } else {
+        Vec3::x()
+    };
+    let n = a - t * a.dot(t);
+    n / n.norm().max(MIN_VAL)
+}
+
 /// Squared distance from `p` to the segment `a`–`b` \[m²\] (a degenerate segment is its point).
 #[inline]
 pub fn point_segment_d2(p: &Vec3, a: &Vec3, b: &Vec3) -> Real {

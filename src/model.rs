@@ -55,9 +55,9 @@ impl Model {
         } else {
             0.0
         };
-        let flow = Flow::compile(
+        let flow = Flow::compile_on(
             &spec.flow,
-            anatomy.centerline(),
+            anatomy.centerline_index(),
             spec.fluid.density,
             spec.fluid.viscosity,
         )?;

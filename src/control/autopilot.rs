@@ -17,7 +17,9 @@
 use crate::actuation::Action;
 use crate::control::{Controller, Route};
 use crate::forces::{DragLaw, ElectrostaticLaw};
-use crate::geometry::centerline::CenterlineGraph;
+use std::sync::Arc;
+
+use crate::geometry::centerline::CenterlineIndex;
 use crate::math::{Real, Vec3};
 use crate::model::Model;
 use crate::task::Observation;
@@ -39,7 +41,7 @@ pub struct AutopilotParams {
 #[derive(Clone, Debug)]
 pub struct Autopilot {
     params: AutopilotParams,
-    graph: CenterlineGraph,
+    centerline: Arc<CenterlineIndex>,
     route: Option<(Vec3, Route)>,
     mass: Real,
     radius: Real,
@@ -55,7 +57,7 @@ impl Autopilot {
     pub fn new(model: &Model, params: AutopilotParams) -> Self {
         Self {
             params,
-            graph: model.anatomy().centerline().clone(),
+            centerline: model.anatomy().centerline_index().clone(),
             route: None,
             mass: model.robot().mass,
             radius: model.radius(),
@@ -74,7 +76,7 @@ impl Autopilot {
             .as_ref()
             .is_none_or(|(target, _)| (target - obs.target).norm() > 1e-12);
         if replan {
-            let route = Route::plan(&self.graph, &obs.position, &obs.target);
+            let route = Route::plan(&self.centerline, &obs.position, &obs.target);
             self.route = Some((obs.target, route));
         }
         let p = &self.params;

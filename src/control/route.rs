@@ -1,6 +1,6 @@
 //! A route along the centerline graph from one point to another, through the branch tree.
 
-use crate::geometry::centerline::CenterlineGraph;
+use crate::geometry::centerline::CenterlineIndex;
 use crate::math::{MIN_VAL, Real, Vec3};
 
 /// A polyline along the centerline, with the local lumen radius at each point.
@@ -15,8 +15,9 @@ pub struct Route {
 impl Route {
     /// The route from `from` to `to` \[m\]: projected onto the graph, then up the tree to the
     /// common ancestor branch and down to the target's branch.
-    pub fn plan(graph: &CenterlineGraph, from: &Vec3, to: &Vec3) -> Self {
-        let (Some(a), Some(b)) = (graph.project(from), graph.project(to)) else {
+    pub fn plan(index: &CenterlineIndex, from: &Vec3, to: &Vec3) -> Self {
+        let graph = index.graph();
+        let (Some(a), Some(b)) = (index.project(from), index.project(to)) else {
             return Self::straight(from, to);
         };
         let ancestors = |mut i: usize| {
@@ -160,19 +161,19 @@ impl Route {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::centerline::Branch;
+    use crate::geometry::centerline::{Branch, CenterlineGraph};
 
     /// A Y: parent along +x to (1, 0, 0), daughters up and down in y.
-    fn y_graph() -> CenterlineGraph {
+    fn y_graph() -> CenterlineIndex {
         let mut p = Branch::new(vec![Vec3::zeros(), Vec3::x()], vec![0.1, 0.1]);
         let mut d1 = Branch::new(vec![Vec3::x(), Vec3::new(2.0, 1.0, 0.0)], vec![0.08, 0.08]);
         let mut d2 = Branch::new(vec![Vec3::x(), Vec3::new(2.0, -1.0, 0.0)], vec![0.08, 0.08]);
         p.children = vec![1, 2];
         d1.parent = Some(0);
         d2.parent = Some(0);
-        CenterlineGraph {
+        CenterlineIndex::new(CenterlineGraph {
             branches: vec![p, d1, d2],
-        }
+        })
     }
 
     #[test]

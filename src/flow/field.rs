@@ -7,11 +7,13 @@ use nalgebra::Matrix3;
 
 use crate::error::SpecError;
 use crate::flow::Waveform;
+use std::sync::Arc;
+
 use crate::flow::network::{self, BranchHit, FlowBranch};
 use crate::flow::profile::Profile;
 use crate::flow::spec::{FlowSpec, ProfileKind, TableQuantity, WaveformKind};
 use crate::flow::womersley::Womersley;
-use crate::geometry::centerline::{CenterlineGraph, SegmentGrid};
+use crate::geometry::centerline::{CenterlineGraph, CenterlineIndex, SegmentGrid};
 use crate::math::Vec3;
 
 /// Time step of the provided [`FlowField::acceleration`] central difference \[s\].
@@ -100,6 +102,8 @@ pub struct Network {
     pub profile: Profile,
     /// The branches with their flow shares.
     pub branches: Vec<FlowBranch>,
+    /// The centerline's nearest-point index (the anatomy's, shared).
+    index: Arc<CenterlineIndex>,
     /// Blend zone half-width in local radii \[-\].
     pub blend: f64,
     /// Inlet radius R_in \[m\] (branch 0 at s = 0).
@@ -111,14 +115,27 @@ pub struct Network {
 
 impl Flow {
     /// Compiles the spec on a centerline, with blood `fluid_density` \[kg/m³\] and dynamic
-    /// `viscosity` \[Pa·s\] (used by the Womersley profile only).
+    /// `viscosity` \[Pa·s\] (used by the Womersley profile only); indexes the centerline
+    /// ([`Flow::compile_on`] shares an index instead).
     pub fn compile(
         spec: &FlowSpec,
         centerline: &CenterlineGraph,
         fluid_density: f64,
         viscosity: f64,
     ) -> Result<Flow, SpecError> {
+        let index = Arc::new(CenterlineIndex::new(centerline.clone()));
+        Self::compile_on(spec, &index, fluid_density, viscosity)
+    }
+
+    /// [`Flow::compile`] on an indexed centerline (the anatomy's: one index for everyone).
+    pub fn compile_on(
+        spec: &FlowSpec,
+        index: &Arc<CenterlineIndex>,
+        fluid_density: f64,
+        viscosity: f64,
+    ) -> Result<Flow, SpecError> {
         spec.validate()?;
+        let centerline = index.graph();
         let mut waveform = match spec.waveform {
             WaveformKind::Sinusoid => Waveform::Sinusoid {
                 v_mean: spec.v_mean,
@@ -170,18 +187,18 @@ impl Flow {
                 radius: f64::INFINITY,
             });
         }
-        let branches = network::build(centerline, &spec.split)?;
+        let branches = network::build(index, &spec.split)?;
         let inlet_radius = centerline.branches[0].radii[0];
         if spec.waveform == WaveformKind::Table && spec.table_quantity == TableQuantity::FlowRate {
             waveform = waveform.scaled(1.0 / (PI * inlet_radius * inlet_radius));
         }
         if spec.profile == ProfileKind::Uniform
             && branches.len() == 1
-            && branches[0].is_straight_uniform()
+            && network::is_straight_uniform(index, 0)
         {
             return Ok(Flow::Uniform {
                 waveform,
-                direction: branches[0].chord_direction(),
+                direction: network::chord_direction(index, 0),
                 radius: inlet_radius,
             });
         }
@@ -207,11 +224,12 @@ impl Flow {
                 Profile::Womersley(Box::new(wo))
             }
         };
-        let grid = Network::grid(&branches, spec.blend);
+        let grid = Network::grid(index, spec.blend);
         Ok(Flow::Network(Box::new(Network {
             waveform,
             profile,
             branches,
+            index: index.clone(),
             blend: spec.blend,
             inlet_radius,
             grid,
@@ -263,31 +281,34 @@ impl Network {
     /// segments per branch near the wall), covering 1.25 largest radii around the
     /// centerlines, at most 2²⁰ cells (larger cells beyond). A branch matters within
     /// blend · R_max of the nearest (the weight is 0 beyond; 1e-6 relative spare).
-    fn grid(branches: &[FlowBranch], blend: f64) -> Option<SegmentGrid> {
-        if branches.len() > MAX_BLEND {
+    fn grid(index: &CenterlineIndex, blend: f64) -> Option<SegmentGrid> {
+        let nb = index.branches();
+        if nb > MAX_BLEND {
             return None;
         }
-        let lines: Vec<_> = branches.iter().map(FlowBranch::polyline).collect();
-        let reach: Vec<f64> = branches
-            .iter()
-            .map(|b| blend.max(0.0) * b.max_radius() * (1.0 + 1e-6))
+        let reach: Vec<f64> = (0..nb)
+            .map(|b| blend.max(0.0) * index.radius_range(b).1 * (1.0 + 1e-6))
             .collect();
-        let r_min = branches
-            .iter()
-            .map(FlowBranch::min_radius)
+        let r_min = (0..nb)
+            .map(|b| index.radius_range(b).0)
             .fold(f64::INFINITY, f64::min);
-        let r_max = branches
-            .iter()
-            .map(FlowBranch::max_radius)
-            .fold(0.0, f64::max);
-        SegmentGrid::new(
-            &lines,
-            &reach,
-            1.25 * r_max,
-            0.1 * r_min,
-            1 << 20,
-            MAX_BLEND,
-        )
+        let r_max = (0..nb).map(|b| index.radius_range(b).1).fold(0.0, f64::max);
+        index.grid(&reach, 1.25 * r_max, 0.1 * r_min, 1 << 20, MAX_BLEND)
+    }
+
+    /// The hit of branch `b` nearest to `p` (the index's chunk search).
+    #[inline(always)]
+    fn project(&self, p: &Vec3, b: usize) -> BranchHit {
+        let h = self.index.nearest_on(b, p).unwrap_or_default();
+        self.branches[b].hit(&self.index, p, &h)
+    }
+
+    /// [`Network::project`] when only the segments `lo..=hi` can be nearest (a grid cell's
+    /// list): the same hit, bit for bit.
+    #[inline(always)]
+    fn project_range(&self, p: &Vec3, b: usize, lo: usize, hi: usize) -> BranchHit {
+        let h = self.index.nearest_on_range(b, p, lo, hi);
+        self.branches[b].hit(&self.index, p, &h)
     }
 
     /// The nearest branches to `p` (at most [`MAX_BLEND`]), closest first; with at most
@@ -311,7 +332,7 @@ impl Network {
         if let Some(list) = self.grid.as_ref().and_then(|g| g.lookup(p)) {
             for (h, e) in hits.iter_mut().zip(list) {
                 let b = e.branch as usize;
-                *h = self.branches[b].project_range(p, b, e.lo as usize, e.hi as usize);
+                *h = self.project_range(p, b, e.lo as usize, e.hi as usize);
             }
             Self::sort_hits(&mut hits[..list.len()]);
             return list.len();
@@ -324,25 +345,25 @@ impl Network {
         }
         let mut lbs = [0.0; MAX_BLEND];
         let mut first = 0;
-        for (b, br) in self.branches.iter().enumerate() {
-            lbs[b] = br.lower_bound(p);
+        for b in 0..nb {
+            lbs[b] = self.index.lower_bound(b, p);
             if lbs[b] < lbs[first] {
                 first = b;
             }
         }
-        hits[0] = self.branches[first].project(p, first);
+        hits[0] = self.project(p, first);
         let mut count = 1;
         let mut d_min = hits[0].distance;
         let blend = self.blend.max(0.0);
-        for (b, br) in self.branches.iter().enumerate() {
+        for b in 0..nb {
             if b == first {
                 continue;
             }
-            let reach = d_min + blend * br.max_radius() * (1.0 + 1e-9);
+            let reach = d_min + blend * self.index.radius_range(b).1 * (1.0 + 1e-9);
             if lbs[b] > reach * (1.0 + 1e-9) {
                 continue;
             }
-            hits[count] = br.project(p, b);
+            hits[count] = self.project(p, b);
             d_min = d_min.min(hits[count].distance);
             count += 1;
         }
@@ -372,8 +393,8 @@ impl Network {
     fn nearest_all(&self, p: &Vec3) -> ([BranchHit; MAX_BLEND], usize) {
         let mut hits = [BranchHit::default(); MAX_BLEND];
         let mut count = 0;
-        for (b, br) in self.branches.iter().enumerate() {
-            let h = br.project(p, b);
+        for b in 0..self.branches.len() {
+            let h = self.project(p, b);
             if count == MAX_BLEND && h.distance >= hits[MAX_BLEND - 1].distance {
                 continue;
             }
@@ -474,10 +495,10 @@ impl Network {
     /// The velocity at `p` \[m/s\] given the inlet speed `w` = [`Network::inlet_speed`]`(t)`.
     #[inline]
     fn velocity_with(&self, p: &Vec3, w: f64, t: f64) -> Vec3 {
-        if let [only] = self.branches.as_slice() {
+        if self.branches.len() == 1 {
             let hit = match self.grid.as_ref().and_then(|g| g.lookup(p)) {
-                Some([e]) => only.project_range(p, 0, e.lo as usize, e.hi as usize),
-                _ => only.project(p, 0),
+                Some([e]) => self.project_range(p, 0, e.lo as usize, e.hi as usize),
+                _ => self.project(p, 0),
             };
             return self.branch_velocity(&hit, w, t);
         }
@@ -587,7 +608,7 @@ mod tests {
                 rng.random_range(-2e-3..0.006),
             );
             gridded += net.grid.as_ref().unwrap().lookup(&p).is_some() as usize;
-            let direct = net.branch_velocity(&net.branches[0].project(&p, 0), 0.1, 0.0);
+            let direct = net.branch_velocity(&net.project(&p, 0), 0.1, 0.0);
             assert_eq!(net.velocity_with(&p, 0.1, 0.0), direct, "{p:?}");
         }
         assert!(gridded > 2_000, "{gridded}");

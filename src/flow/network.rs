@@ -1,40 +1,27 @@
-//! The flow network: each centerline branch with its share of the inlet flow, and the
-//! per-branch projection the field is evaluated from.
+//! The flow network: each centerline branch with its share of the inlet flow and the
+//! per-point tables the field is evaluated from; the nearest points come from the anatomy's
+//! [`CenterlineIndex`].
 
 use crate::error::SpecError;
 use crate::flow::spec::Split;
-use crate::geometry::centerline::{AxialChunks, CenterlineGraph};
+use crate::geometry::centerline::{CenterlineIndex, SegmentHit};
 use crate::math::{MIN_VAL, Vec3};
 
-/// One branch as the flow field sees it (precomputed segment data, smoothed tangents).
+/// One branch as the flow field sees it: smoothed tangents, radii and taper per point, and its
+/// flow share (the segments themselves are the index's).
 #[derive(Clone, Debug, PartialEq)]
 pub struct FlowBranch {
-    /// Polyline points \[m\].
-    points: Vec<Vec3>,
-    /// Unit direction of each segment.
-    dirs: Vec<Vec3>,
-    /// Length of each segment \[m\].
-    lens: Vec<f64>,
     /// Unit tangent at each point (mean of the adjacent segments' directions).
     tangents: Vec<Vec3>,
     /// Lumen radius at each point \[m\].
     radii: Vec<f64>,
     /// Taper dR/ds at each point \[-\] (mean of the adjacent segments', like `tangents`).
     slopes: Vec<f64>,
-    /// Nearly straight runs of segments with certified distance bounds
-    /// ([`AxialChunks`]): a projection tests only the segments that can be nearest.
-    axial: AxialChunks,
-    /// Largest radius \[m\].
-    r_max: f64,
     /// Share of the inlet flow rate carried by this branch \[-\].
     pub fraction: f64,
     /// `fraction · R_in²` \[m²\]: the local mean speed is w(t) · scale / R(s)².
     pub scale: f64,
 }
-
-/// Chunk straightness, as a fraction of the branch's smallest radius \[-\]: a bound excludes
-/// a neighbouring segment unless the point's foot is within about √(2 R ε) of their joint.
-const CHUNK_DEVIATION: f64 = 0.01;
 
 /// Where a point projects on one branch.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -55,79 +42,14 @@ pub struct BranchHit {
 }
 
 impl FlowBranch {
-    /// Closest point of this branch to `p`: the first nearest segment by index, as a scan of
-    /// every segment would find it (bit for bit), testing only the segments the chunk bounds
-    /// cannot exclude.
+    /// The flow quantities at the index's nearest point `h` of this branch to `p`.
     #[inline(always)]
-    pub fn project(&self, p: &Vec3, branch: usize) -> BranchHit {
-        let mut best = (f64::INFINITY, 0usize, 0.0);
-        self.axial.search(p, |i| {
-            let (d2, x) = self.foot(p, i);
-            // (distance, index)-lexicographic: the segments come in the search's order.
-            if d2 < best.0 || (d2 == best.0 && i < best.1) {
-                best = (d2, i, x);
-            }
-            best.0
-        });
-        self.hit(p, branch, best)
-    }
-
-    /// [`FlowBranch::project`] when only the segments `lo..=hi` can be the nearest (a
-    /// [`crate::geometry::centerline::SegmentGrid`] cell's list): the same hit, bit for bit.
-    #[inline(always)]
-    pub fn project_range(&self, p: &Vec3, branch: usize, lo: usize, hi: usize) -> BranchHit {
-        let mut best = (f64::INFINITY, 0usize, 0.0);
-        for i in lo..=hi {
-            let (d2, x) = self.foot(p, i);
-            if d2 < best.0 {
-                best = (d2, i, x);
-            }
-        }
-        self.hit(p, branch, best)
-    }
-
-    /// Squared distance from `p` to segment `i` \[m²\] and its foot parameter \[m\].
-    #[inline(always)]
-    fn foot(&self, p: &Vec3, i: usize) -> (f64, f64) {
-        let d = p - self.points[i];
-        let x = d.dot(&self.dirs[i]).clamp(0.0, self.lens[i]);
-        ((d - self.dirs[i] * x).norm_squared(), x)
-    }
-
-    /// The polyline points \[m\] and their chunks (to build a grid over the branches).
-    pub(crate) fn polyline(&self) -> (&[Vec3], &AxialChunks) {
-        (&self.points, &self.axial)
-    }
-
-    /// Smallest radius of the branch \[m\].
-    pub(crate) fn min_radius(&self) -> f64 {
-        self.radius_range().0
-    }
-
-    /// A certified lower bound on the distance from `p` to this branch \[m\].
-    #[inline]
-    pub(crate) fn lower_bound(&self, p: &Vec3) -> f64 {
-        self.axial.lower_bound(p)
-    }
-
-    /// Largest radius of the branch \[m\].
-    pub(crate) fn max_radius(&self) -> f64 {
-        self.r_max
-    }
-
-    /// [`FlowBranch::project`] by a scan of every segment (the definition).
-    #[cfg(test)]
-    fn project_scan(&self, p: &Vec3, branch: usize) -> BranchHit {
-        self.project_range(p, branch, 0, self.lens.len() - 1)
-    }
-
-    /// The hit of segment `i` at foot parameter `x` \[m\], `d2` \[m²\] away.
-    #[inline(always)]
-    fn hit(&self, p: &Vec3, branch: usize, best: (f64, usize, f64)) -> BranchHit {
-        let (d2, i, x) = best;
-        let u = x / self.lens[i].max(MIN_VAL);
-        let e = p - self.points[i] - self.dirs[i] * x;
-        let axial = e.dot(&self.dirs[i]);
+    pub fn hit(&self, index: &CenterlineIndex, p: &Vec3, h: &SegmentHit) -> BranchHit {
+        let (i, x) = (h.segment, h.x);
+        let (dir, len) = index.segment(h.branch, i);
+        let u = x / len.max(MIN_VAL);
+        let e = p - index.point(h.branch, i) - dir * x;
+        let axial = e.dot(&dir);
         let rho = (e.norm_squared() - axial * axial).max(0.0).sqrt();
         let (t0, t1) = (self.tangents[i], self.tangents[i + 1]);
         let tangent = if t0 == t1 {
@@ -142,25 +64,16 @@ impl FlowBranch {
         let radial = if slope == 0.0 {
             Vec3::zeros()
         } else {
-            (e - self.dirs[i] * axial) * (slope / radius)
+            (e - dir * axial) * (slope / radius)
         };
         BranchHit {
-            branch,
-            distance: d2.sqrt(),
+            branch: h.branch,
+            distance: h.d2.sqrt(),
             rho,
             radius,
             tangent,
             radial,
         }
-    }
-
-    /// The arc-length-weighted mean radius \[m\] (Murray's law uses it).
-    pub fn mean_radius(&self) -> f64 {
-        let len: f64 = self.lens.iter().sum();
-        let integral: f64 = (0..self.lens.len())
-            .map(|i| 0.5 * (self.radii[i] + self.radii[i + 1]) * self.lens[i])
-            .sum();
-        integral / len.max(MIN_VAL)
     }
 
     /// Smallest and largest radius on the branch \[m\].
@@ -169,24 +82,39 @@ impl FlowBranch {
             .iter()
             .fold((f64::INFINITY, 0.0_f64), |(a, b), &r| (a.min(r), b.max(r)))
     }
+}
 
-    /// Whether the branch is one straight line of constant radius (then its flow is the
-    /// same everywhere along it).
-    pub fn is_straight_uniform(&self) -> bool {
-        let d0 = self.dirs[0];
-        let (rmin, rmax) = self.radius_range();
-        self.dirs.iter().all(|d| d.dot(&d0) > 1.0 - 1e-12) && rmax - rmin <= 1e-12 * rmax
-    }
+/// The arc-length-weighted mean radius of branch `b` \[m\] (Murray's law uses it).
+fn mean_radius(index: &CenterlineIndex, b: usize) -> f64 {
+    let br = &index.graph().branches[b];
+    let n = br.points.len();
+    let lens: Vec<f64> = (0..n - 1).map(|i| index.segment(b, i).1).collect();
+    let len: f64 = lens.iter().sum();
+    let integral: f64 = (0..n - 1)
+        .map(|i| 0.5 * (br.radii[i] + br.radii[i + 1]) * lens[i])
+        .sum();
+    integral / len.max(MIN_VAL)
+}
 
-    /// Unit direction from the first to the last point.
-    pub fn chord_direction(&self) -> Vec3 {
-        let d = self.points[self.points.len() - 1] - self.points[0];
-        d / d.norm().max(MIN_VAL)
-    }
+/// Whether branch `b` of `index` is one straight line of constant radius (then its flow is
+/// the same everywhere along it).
+pub fn is_straight_uniform(index: &CenterlineIndex, b: usize) -> bool {
+    let n = index.graph().branches[b].points.len();
+    let d0 = index.segment(b, 0).0;
+    let (rmin, rmax) = index.radius_range(b);
+    (0..n - 1).all(|i| index.segment(b, i).0.dot(&d0) > 1.0 - 1e-12) && rmax - rmin <= 1e-12 * rmax
+}
+
+/// Unit direction from the first to the last point of branch `b`.
+pub fn chord_direction(index: &CenterlineIndex, b: usize) -> Vec3 {
+    let pts = &index.graph().branches[b].points;
+    let d = pts[pts.len() - 1] - pts[0];
+    d / d.norm().max(MIN_VAL)
 }
 
 /// Checks the centerline and builds the flow branches with their flow fractions.
-pub fn build(graph: &CenterlineGraph, split: &Split) -> Result<Vec<FlowBranch>, SpecError> {
+pub fn build(index: &CenterlineIndex, split: &Split) -> Result<Vec<FlowBranch>, SpecError> {
+    let graph = index.graph();
     let bad = |what: String| SpecError::invalid("anatomy.centerline", "(graph)", &what);
     let nb = graph.branches.len();
     let mut out = Vec::with_capacity(nb);
@@ -224,7 +152,6 @@ pub fn build(graph: &CenterlineGraph, split: &Split) -> Result<Vec<FlowBranch>, 
             });
         }
         tangents.push(dirs[n - 2]);
-        let r_min = br.radii.iter().cloned().fold(f64::INFINITY, f64::min);
         let seg_slope = |i: usize| (br.radii[i + 1] - br.radii[i]) / lens[i];
         let slopes = (0..n)
             .map(|i| match i {
@@ -234,11 +161,6 @@ pub fn build(graph: &CenterlineGraph, split: &Split) -> Result<Vec<FlowBranch>, 
             })
             .collect();
         out.push(FlowBranch {
-            axial: AxialChunks::new(&br.points, CHUNK_DEVIATION * r_min),
-            r_max: br.radii.iter().cloned().fold(0.0, f64::max),
-            points: br.points.clone(),
-            dirs,
-            lens,
             tangents,
             slopes,
             radii: br.radii.clone(),
@@ -302,11 +224,11 @@ pub fn build(graph: &CenterlineGraph, split: &Split) -> Result<Vec<FlowBranch>, 
             for &b in &order {
                 let total: f64 = children[b]
                     .iter()
-                    .map(|&c| out[c].mean_radius().powi(3))
+                    .map(|&c| mean_radius(index, c).powi(3))
                     .sum();
                 let parent = out[b].fraction;
                 for &c in &children[b] {
-                    out[c].fraction = parent * out[c].mean_radius().powi(3) / total;
+                    out[c].fraction = parent * mean_radius(index, c).powi(3) / total;
                 }
             }
         }
@@ -343,7 +265,7 @@ pub fn build(graph: &CenterlineGraph, split: &Split) -> Result<Vec<FlowBranch>, 
 mod tests {
     use super::*;
     use crate::flow::spec::SplitRule;
-    use crate::geometry::centerline::Branch;
+    use crate::geometry::centerline::{Branch, CenterlineGraph};
 
     /// Inlet 0 → {1, 2}, 1 → {3, 4}: a two-level tree, linked by `children` lists only.
     fn tree() -> CenterlineGraph {
@@ -367,7 +289,11 @@ mod tests {
     #[test]
     fn murray_shares_are_r_cubed_and_conserved() {
         // Murray (1926): share ∝ R³ among siblings; f_parent = Σ f_children at each junction.
-        let b = build(&tree(), &Split::Rule(SplitRule::Murray)).unwrap();
+        let b = build(
+            &CenterlineIndex::new(tree()),
+            &Split::Rule(SplitRule::Murray),
+        )
+        .unwrap();
         let f1 = 0.512 / (0.512 + 0.216);
         assert!((b[1].fraction - f1).abs() < 1e-15);
         assert!((b[3].fraction - f1 * 0.125 / (0.125 + 0.064)).abs() < 1e-15);
@@ -378,7 +304,11 @@ mod tests {
     #[test]
     fn outlet_fractions_fill_the_tree() {
         // Outlets are branches 2, 3, 4 (no children), in branch order.
-        let b = build(&tree(), &Split::Fractions(vec![0.5, 0.2, 0.3])).unwrap();
+        let b = build(
+            &CenterlineIndex::new(tree()),
+            &Split::Fractions(vec![0.5, 0.2, 0.3]),
+        )
+        .unwrap();
         assert!((b[1].fraction - 0.5).abs() < 1e-15 && (b[2].fraction - 0.5).abs() < 1e-15);
         assert!((b[0].fraction - 1.0).abs() < 1e-15);
     }
@@ -387,77 +317,23 @@ mod tests {
     fn malformed_graphs_are_refused() {
         let mut g = tree();
         g.branches[3].parent = Some(2); // contradicts branch 1's children list
-        assert!(build(&g, &Split::default()).is_err());
+        assert!(build(&CenterlineIndex::new(g), &Split::default()).is_err());
         let mut g = tree();
         g.branches[1].children.clear(); // 3 and 4 now have no parent
-        assert!(build(&g, &Split::default()).is_err());
+        assert!(build(&CenterlineIndex::new(g), &Split::default()).is_err());
         let mut g = tree();
         g.branches[2].radii[1] = 0.0;
-        assert!(build(&g, &Split::default()).is_err());
-    }
-
-    /// The bounded projection equals the plain scan of every segment (the definition of the
-    /// nearest point) in every output bit, on a wavy 200-segment branch, a straight one and
-    /// the shipped bifurcation's centerline, at random points around them and on vertices.
-    #[test]
-    fn bounded_projection_equals_the_full_scan() {
-        use rand::{Rng, SeedableRng};
-        let n = 201;
-        let wavy: Vec<Vec3> = (0..n)
-            .map(|i| {
-                let s = i as f64 * 1e-3;
-                Vec3::new(s, 2e-3 * (s * 40.0).sin(), 1e-3 * (s * 25.0).cos())
-            })
-            .collect();
-        let straight: Vec<Vec3> = (0..48)
-            .map(|i| Vec3::new(2.5e-4 * i as f64, 0.0, 0.0))
-            .collect();
-        let mut graphs = vec![
-            CenterlineGraph {
-                branches: vec![Branch::new(wavy, vec![1e-3; n])],
-            },
-            CenterlineGraph {
-                branches: vec![Branch::new(straight, vec![1.5e-3; 48])],
-            },
-        ];
-        let file = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/meshes/bifurcation.centerline.json"
-        );
-        graphs.push(
-            crate::geometry::centerline::read_centerline_json(std::path::Path::new(file)).unwrap(),
-        );
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-        for g in &graphs {
-            let b = build(g, &Split::default()).unwrap();
-            for (k, br) in b.iter().enumerate() {
-                let r = br.max_radius();
-                for t in 0..4000 {
-                    let v = br.points[rng.random_range(0..br.points.len())];
-                    let p = if t % 50 == 0 {
-                        v
-                    } else {
-                        let w = if t % 2 == 0 { 1.2 * r } else { 10.0 * r };
-                        v + Vec3::new(
-                            rng.random_range(-w..w),
-                            rng.random_range(-w..w),
-                            rng.random_range(-w..w),
-                        )
-                    };
-                    let (h, full) = (br.project(&p, k), br.project_scan(&p, k));
-                    assert_eq!(h, full, "{p:?}");
-                    assert!(br.lower_bound(&p) <= h.distance);
-                }
-            }
-        }
+        assert!(build(&CenterlineIndex::new(g), &Split::default()).is_err());
     }
 
     #[test]
     fn projection_drops_the_axial_part_past_an_end() {
         // A point 0.3 beyond the end of a unit segment, 0.2 off its axis: distance √0.13,
         // radial offset 0.2.
-        let b = build(&tree(), &Split::default()).unwrap();
-        let h = b[0].project(&Vec3::new(1.3, 0.0, 0.2), 0);
+        let index = CenterlineIndex::new(tree());
+        let b = build(&index, &Split::default()).unwrap();
+        let p = Vec3::new(1.3, 0.0, 0.2);
+        let h = b[0].hit(&index, &p, &index.nearest_on(0, &p).unwrap());
         assert!((h.distance - 0.13f64.sqrt()).abs() < 1e-15 && (h.rho - 0.2).abs() < 1e-15);
     }
 }

@@ -1,5 +1,5 @@
-//! The vessel as the obstacles see it: a triangle mesh for rapier, and the centerline graph
-//! for lumen checks, exits and spawning.
+//! The vessel as the obstacles see it: a triangle mesh for rapier, and the centerline (the
+//! anatomy's [`CenterlineIndex`]) for lumen checks, exits and spawning.
 
 use std::sync::Arc;
 
@@ -7,10 +7,11 @@ use rand::Rng;
 
 use crate::geometry::Anatomy;
 use crate::geometry::centerline::{
-    AxialChunks, Branch, CenterlineGraph, CenterlineProjection, project_on_segment,
+    Branch, CenterlineGraph, CenterlineIndex, CenterlineProjection, SegmentHit,
 };
 use crate::geometry::mesh::TriangleMesh;
-use crate::math::{MIN_VAL, Real, Vec3};
+use crate::math::{MIN_VAL, Real, Vec3, perpendicular};
+use crate::obstacles::tube_mesh;
 
 /// One centerline segment: branch and index of its first point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -21,12 +22,8 @@ pub(crate) struct SegmentRef {
     pub seg: u32,
 }
 
-/// Chunk straightness of the bounded nearest-segment search, as a fraction of the branch's
-/// smallest radius \[-\] ([`AxialChunks`]).
-const CHUNK_DEVIATION: Real = 0.01;
 /// Most branches the pruned check orders on the stack (more: every branch is tested).
 const MAX_PRUNED: usize = 16;
-use crate::obstacles::tube_mesh;
 
 /// Where a point lies relative to one branch's polyline.
 #[derive(Clone, Copy, Debug)]
@@ -46,75 +43,42 @@ pub(crate) struct BranchDistance {
     pub seg: usize,
 }
 
-/// The nearest point of `br` to `p`.
-pub(crate) fn branch_distance(br: &Branch, p: &Vec3) -> BranchDistance {
-    branch_distance_over(br, p, 0..br.points.len().saturating_sub(1))
-}
-
-/// The nearest point of `br` to `p` among the segments `segs` (ascending indices).
-#[inline]
-fn branch_distance_over(
-    br: &Branch,
+/// The branch distance of the index's nearest point `h` of branch `h.branch` to `p`.
+pub(crate) fn branch_distance_of(
+    index: &CenterlineIndex,
     p: &Vec3,
-    segs: impl Iterator<Item = usize>,
+    h: &SegmentHit,
 ) -> BranchDistance {
-    let mut best = NO_DISTANCE;
-    for i in segs {
-        consider(br, p, i, &mut best);
+    let br = &index.graph().branches[h.branch];
+    let (i, last) = (h.segment, br.points.len().saturating_sub(2));
+    let (dir, len) = index.segment(h.branch, i);
+    let over = h.along - h.x;
+    let at_start = i == 0 && over < 0.0;
+    let beyond = if at_start || (i == last && over > 0.0) {
+        over.abs()
+    } else {
+        0.0
+    };
+    let u = h.x / len.max(MIN_VAL);
+    BranchDistance {
+        full: h.distance(),
+        radial: (p - br.points[i] - dir * h.along).norm(),
+        radius: br.radii[i] + (br.radii[i + 1] - br.radii[i]) * u,
+        beyond,
+        at_start,
+        seg: i,
     }
-    best
 }
 
-/// [`branch_distance`] testing only the segments the chunk bounds of `axial` cannot exclude
-/// (the same result, bit for bit: [`AxialChunks::search`]).
-#[inline]
-fn branch_distance_bounded(br: &Branch, axial: &AxialChunks, p: &Vec3) -> BranchDistance {
-    let mut best = NO_DISTANCE;
-    axial.search(p, |i| {
-        consider(br, p, i, &mut best);
-        best.full * best.full
-    });
-    best
-}
-
-const NO_DISTANCE: BranchDistance = BranchDistance {
-    full: Real::INFINITY,
-    radial: Real::INFINITY,
-    radius: 0.0,
-    beyond: 0.0,
-    at_start: false,
-    seg: 0,
-};
-
-/// Replaces `best` by segment `i` of `br` when `i` is nearer to `p`, or as near with a
-/// smaller index (in ascending order this is the strict first minimum).
-#[inline]
-fn consider(br: &Branch, p: &Vec3, i: usize, best: &mut BranchDistance) {
-    let last = br.points.len().saturating_sub(2);
-    let a = br.points[i];
-    let seg = br.points[i + 1] - a;
-    let len2 = seg.norm_squared().max(MIN_VAL);
-    let len = len2.sqrt();
-    let raw = (p - a).dot(&seg) / len2;
-    let u = raw.clamp(0.0, 1.0);
-    let q = a + seg * u;
-    let full = (p - q).norm();
-    if full < best.full || (full == best.full && i < best.seg) {
-        let along = (raw - u) * len;
-        let beyond = if (i == 0 && along < 0.0) || (i == last && along > 0.0) {
-            along.abs()
-        } else {
-            0.0
-        };
-        *best = BranchDistance {
-            full,
-            radial: ((p - q) - seg / len * along).norm(),
-            radius: br.radii[i] + (br.radii[i + 1] - br.radii[i]) * u,
-            beyond,
-            at_start: i == 0 && along < 0.0,
-            seg: i,
-        };
-    }
+/// The nearest point of branch `b` to `p` by a scan of every segment (the definition).
+pub(crate) fn branch_distance(
+    index: &CenterlineIndex,
+    b: usize,
+    p: &Vec3,
+) -> Option<BranchDistance> {
+    index
+        .nearest_on_scan(b, p)
+        .map(|h| branch_distance_of(index, p, &h))
 }
 
 /// Where a point sits relative to the lumen.
@@ -142,26 +106,28 @@ pub enum LumenCheck {
 pub struct ObstacleWall {
     /// The wall surface rapier collides with \[m\].
     pub mesh: Arc<TriangleMesh>,
-    /// The centerline, branch 0 from the inlet.
-    pub centerline: CenterlineGraph,
+    /// The centerline (branch 0 from the inlet) and its nearest-point index.
+    index: Arc<CenterlineIndex>,
     /// Ratio of the mesh's inscribed radius to the centerline radius \[-\]
     /// (cos(π/N) for an N-gon tube; 1 for a mesh whose radii are inscribed already).
     pub inscribed: Real,
     /// Largest |dR/ds| along the centerline \[-\]: the lumen clearance of a point changes by
     /// at most (1 + this) times its displacement.
     pub radius_slope: Real,
-    /// Chunk bounds of each branch, for [`ObstacleWall::check`].
-    axial: Arc<Vec<AxialChunks>>,
-    /// Largest radius of each branch \[m\].
-    r_max: Arc<Vec<Real>>,
 }
 
 impl ObstacleWall {
     /// A tube of `sides`-gon rings around a centerline (the generator used for the analytic
     /// cylinder and for test anatomies).
     pub fn tube(centerline: CenterlineGraph, sides: u32) -> Self {
-        let mesh = tube_mesh(&centerline, sides);
-        let radius_slope = centerline
+        Self::tube_on(Arc::new(CenterlineIndex::new(centerline)), sides)
+    }
+
+    /// [`ObstacleWall::tube`] around an indexed centerline (shared, e.g. the anatomy's).
+    pub fn tube_on(index: Arc<CenterlineIndex>, sides: u32) -> Self {
+        let mesh = tube_mesh(&index, sides);
+        let radius_slope = index
+            .graph()
             .branches
             .iter()
             .flat_map(|br| {
@@ -173,37 +139,25 @@ impl ObstacleWall {
             .fold(0.0, Real::max);
         Self {
             mesh: Arc::new(mesh),
-            axial: Arc::new(
-                centerline
-                    .branches
-                    .iter()
-                    .map(|br| {
-                        let r_min = br.radii.iter().cloned().fold(Real::INFINITY, Real::min);
-                        AxialChunks::new(&br.points, CHUNK_DEVIATION * r_min)
-                    })
-                    .collect(),
-            ),
-            r_max: Arc::new(
-                centerline
-                    .branches
-                    .iter()
-                    .map(|br| br.radii.iter().cloned().fold(0.0, Real::max))
-                    .collect(),
-            ),
-            centerline,
+            index,
             inscribed: (std::f64::consts::PI / sides.max(3) as Real).cos(),
             radius_slope,
         }
     }
 
-    /// The wall of a compiled anatomy.
+    /// The wall of a compiled anatomy (around its centerline, sharing its index).
     pub fn of_anatomy(anatomy: &Anatomy, sides: u32) -> Self {
-        Self::tube(anatomy.centerline().clone(), sides)
+        Self::tube_on(anatomy.centerline_index().clone(), sides)
+    }
+
+    /// The centerline graph.
+    pub fn centerline(&self) -> &CenterlineGraph {
+        self.index.graph()
     }
 
     /// Total centerline length \[m\].
     pub fn total_length(&self) -> Real {
-        self.centerline.branches.iter().map(Branch::length).sum()
+        self.centerline().branches.iter().map(Branch::length).sum()
     }
 
     /// Classifies the point `p` for a body of bounding radius `a` \[m\].
@@ -223,15 +177,14 @@ impl ObstacleWall {
     /// relative 1e-9 for rounding) cannot give the largest clearance, nor tie it; the
     /// answer is then `Inside`, for which the skipped branches play no part.
     pub(crate) fn check_segment(&self, p: &Vec3, a: Real) -> (LumenCheck, Option<SegmentRef>) {
-        let nb = self.centerline.branches.len();
-        if nb > MAX_PRUNED || self.axial.len() != nb {
-            return self
-                .check_full_segment(p, a, |b| branch_distance(&self.centerline.branches[b], p));
+        let nb = self.index.branches();
+        if nb > MAX_PRUNED {
+            return self.check_full_segment(p, a, |b| branch_distance(&self.index, b, p));
         }
         let mut lbs = [0.0; MAX_PRUNED];
         let mut order = [0usize; MAX_PRUNED];
         for b in 0..nb {
-            lbs[b] = self.axial[b].lower_bound(p);
+            lbs[b] = self.index.lower_bound(b, p);
             let mut k = b;
             while k > 0 && lbs[order[k - 1]] > lbs[b] {
                 order[k] = order[k - 1];
@@ -243,13 +196,17 @@ impl ObstacleWall {
         let mut best: Option<(usize, Real, usize)> = None;
         let mut exited = false;
         for &b in &order[..nb] {
-            let ub = self.r_max[b] * self.inscribed - lbs[b] - a;
-            let slack = 1e-9 * (self.r_max[b] + lbs[b] + a.abs());
+            let r_max = self.index.radius_range(b).1;
+            let ub = r_max * self.inscribed - lbs[b] - a;
+            let slack = 1e-9 * (r_max + lbs[b] + a.abs());
             if best_clear >= 0.0 && ub + slack < best_clear {
                 continue;
             }
-            let br = &self.centerline.branches[b];
-            let d = branch_distance_bounded(br, &self.axial[b], p);
+            let br = &self.centerline().branches[b];
+            let Some(h) = self.index.nearest_on(b, p) else {
+                continue;
+            };
+            let d = branch_distance_of(&self.index, p, &h);
             let Some(clear) = self.clearance_of(br, &d, a, &mut exited) else {
                 continue;
             };
@@ -262,37 +219,9 @@ impl ObstacleWall {
         self.conclude(p, best_clear, best, exited)
     }
 
-    /// [`CenterlineGraph::project`] of the wall's centerline, bit for bit, testing only the
-    /// segments the chunk bounds cannot exclude and skipping a branch whose lower bound
-    /// exceeds the nearest distance found.
+    /// The closest centerline point to `p` (the index's).
     pub fn project(&self, p: &Vec3) -> Option<CenterlineProjection> {
-        let nb = self.centerline.branches.len();
-        if self.axial.len() != nb {
-            return self.centerline.project(p);
-        }
-        let mut best: Option<CenterlineProjection> = None;
-        for (b, br) in self.centerline.branches.iter().enumerate() {
-            if best.is_some_and(|bp| self.axial[b].lower_bound(p) > bp.distance) {
-                continue;
-            }
-            // The branch's first nearest segment, then the first nearest branch.
-            let mut mine: Option<(CenterlineProjection, usize)> = None;
-            self.axial[b].search(p, |i| {
-                let c = project_on_segment(br, b, i, p);
-                if mine.is_none_or(|(m, k)| {
-                    c.distance < m.distance || (c.distance == m.distance && i < k)
-                }) {
-                    mine = Some((c, i));
-                }
-                mine.map_or(Real::INFINITY, |(m, _)| m.distance * m.distance)
-            });
-            if let Some((c, _)) = mine
-                && best.is_none_or(|bp| c.distance < bp.distance)
-            {
-                best = Some(c);
-            }
-        }
-        best
+        self.index.project(p)
     }
 
     /// For the straight path from `p` to `q` \[m\]: the larger distance of its two ends to
@@ -303,7 +232,7 @@ impl ObstacleWall {
     /// within `radius − a` of the segment keeps a body of bounding radius `a` in that tube.
     #[inline]
     pub(crate) fn segment_tube(&self, seg: SegmentRef, p: &Vec3, q: &Vec3) -> (Real, Real, Real) {
-        let br = &self.centerline.branches[seg.branch as usize];
+        let br = &self.centerline().branches[seg.branch as usize];
         let k = seg.seg as usize;
         let a = br.points[k];
         let d = br.points[k + 1] - a;
@@ -320,7 +249,7 @@ impl ObstacleWall {
 
     /// [`ObstacleWall::check`] over every segment (the definition).
     pub fn check_full(&self, p: &Vec3, a: Real) -> LumenCheck {
-        self.check_full_segment(p, a, |b| branch_distance(&self.centerline.branches[b], p))
+        self.check_full_segment(p, a, |b| branch_distance(&self.index, b, p))
             .0
     }
 
@@ -329,13 +258,15 @@ impl ObstacleWall {
         &self,
         p: &Vec3,
         a: Real,
-        dist: impl Fn(usize) -> BranchDistance,
+        dist: impl Fn(usize) -> Option<BranchDistance>,
     ) -> (LumenCheck, Option<SegmentRef>) {
         let mut best_clear = Real::NEG_INFINITY;
         let mut best = None;
         let mut exited = false;
-        for (b, br) in self.centerline.branches.iter().enumerate() {
-            let d = dist(b);
+        for (b, br) in self.centerline().branches.iter().enumerate() {
+            let Some(d) = dist(b) else {
+                continue;
+            };
             let Some(clear) = self.clearance_of(br, &d, a, &mut exited) else {
                 continue;
             };
@@ -396,19 +327,21 @@ impl ObstacleWall {
             return (LumenCheck::Exited, None);
         }
         let (b, r_in, seg) = best.unwrap_or((0, 0.0, 0));
-        let br = &self.centerline.branches[b];
-        // The branch's first nearest segment is `seg` (the same formulas as
-        // `nearest_on_branch`'s scan); without a branch, the scan of branch 0.
-        let (axis_point, tangent) = match best {
-            Some(_) => on_segment(br, p, seg),
-            None => nearest_on_branch(br, p),
+        // The branch's first nearest segment is `seg`; without a branch, the scan of branch 0.
+        let h = match best {
+            Some(_) => Some(self.index.foot(b, seg, p)),
+            None => self.index.nearest_on_scan(b, p),
         };
+        let (axis_point, tangent) = h.map_or((p.to_owned(), Vec3::x()), |h| {
+            let (dir, _) = self.index.segment(b, h.segment);
+            (self.index.point(b, h.segment) + dir * h.x, dir)
+        });
         let off = p - axis_point;
         let off = off - tangent * off.dot(&tangent);
         let radial = if off.norm() > MIN_VAL {
             off / off.norm()
         } else {
-            super::tube::perpendicular_of(&tangent)
+            perpendicular(&tangent)
         };
         (
             LumenCheck::Outside {
@@ -430,10 +363,10 @@ impl ObstacleWall {
         a: Real,
         rng: &mut impl Rng,
     ) -> (Vec3, Vec3) {
-        let br = &self.centerline.branches[branch];
+        let br = &self.centerline().branches[branch];
         let (c, t, r) = br.at(s);
         let rho_max = (r * self.inscribed - a).max(0.0) * 0.98;
-        let n = super::tube::perpendicular_of(&t);
+        let n = perpendicular(&t);
         let bn = t.cross(&n);
         let rho = rho_max * rng.random::<Real>().sqrt();
         let phi = std::f64::consts::TAU * rng.random::<Real>();
@@ -451,7 +384,7 @@ impl ObstacleWall {
         margin: Real,
         rng: &mut impl Rng,
     ) -> (usize, Real) {
-        let g = &self.centerline.branches;
+        let g = &self.centerline().branches;
         loop {
             let len = g[branch].length();
             let target = s + dist;
@@ -477,32 +410,6 @@ impl ObstacleWall {
             }
         }
     }
-}
-
-/// Nearest point of segment `i` of `br` to `p` and the segment's unit tangent.
-fn on_segment(br: &Branch, p: &Vec3, i: usize) -> (Vec3, Vec3) {
-    let a = br.points[i];
-    let seg = br.points[i + 1] - a;
-    let len2 = seg.norm_squared().max(MIN_VAL);
-    let u = ((p - a).dot(&seg) / len2).clamp(0.0, 1.0);
-    (a + seg * u, seg / len2.sqrt())
-}
-
-/// Nearest polyline point and the segment's unit tangent.
-pub(super) fn nearest_on_branch(br: &Branch, p: &Vec3) -> (Vec3, Vec3) {
-    let mut best = (Real::INFINITY, br.points[0], Vec3::x());
-    for i in 0..br.points.len().saturating_sub(1) {
-        let a = br.points[i];
-        let seg = br.points[i + 1] - a;
-        let len2 = seg.norm_squared().max(MIN_VAL);
-        let u = ((p - a).dot(&seg) / len2).clamp(0.0, 1.0);
-        let q = a + seg * u;
-        let d = (p - q).norm();
-        if d < best.0 {
-            best = (d, q, seg / len2.sqrt());
-        }
-    }
-    (best.1, best.2)
 }
 
 #[cfg(test)]
@@ -540,7 +447,8 @@ mod tests {
         // docs of `AxialChunks`, `ObstacleWall::check_segment`): for every point, inside or
         // not, `check_segment` must equal the full scan bit for bit (the nearest segment
         // included), on a Y and on the shipped bifurcation's centerline, for a point and a
-        // body's bounding radius; and `project` must equal `CenterlineGraph::project`.
+        // body's bounding radius; and `project` must find `CenterlineGraph::project`'s
+        // distance (the brute-force definition, in its own arithmetic).
         let file = concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/meshes/bifurcation.centerline.json"
@@ -564,7 +472,7 @@ mod tests {
             let wall = ObstacleWall::tube(g, 16);
             let full = |p: &Vec3, a: f64| {
                 wall.check_full_segment(p, a, |b| {
-                    crate::obstacles::wall::branch_distance(&wall.centerline.branches[b], p)
+                    crate::obstacles::wall::branch_distance(&wall.index, b, p)
                 })
             };
             let mut inside = 0;
@@ -572,7 +480,11 @@ mod tests {
                 let f = Vec3::new(rng.random(), rng.random(), rng.random());
                 let p = lo + (hi - lo).component_mul(&f);
                 let a = if k % 2 == 0 { 0.0 } else { 3.9e-6 };
-                assert_eq!(wall.project(&p), wall.centerline.project(&p), "at {p:?}");
+                let (fast, scan) = (
+                    wall.project(&p).unwrap(),
+                    wall.centerline().project(&p).unwrap(),
+                );
+                assert!((fast.distance - scan.distance).abs() < 1e-15, "at {p:?}");
                 let got = wall.check_segment(&p, a);
                 assert_eq!(got, full(&p, a), "at {p:?}");
                 assert_eq!(got.0, wall.check_full(&p, a));
@@ -581,9 +493,10 @@ mod tests {
                     branch, axis_point, ..
                 } = got.0
                 {
-                    let br = &wall.centerline.branches[branch];
-                    let scan = crate::obstacles::wall::nearest_on_branch(br, &p);
-                    assert_eq!(axis_point, scan.0, "at {p:?}");
+                    let h = wall.index.nearest_on_scan(branch, &p).unwrap();
+                    let (dir, _) = wall.index.segment(branch, h.segment);
+                    let scan = wall.index.point(branch, h.segment) + dir * h.x;
+                    assert_eq!(axis_point, scan, "at {p:?}");
                 }
                 inside += matches!(got.0, LumenCheck::Inside(_)) as usize;
             }

@@ -243,7 +243,7 @@ impl ObstacleWorld {
                     let total = m.wall.total_length();
                     let mut x = self.rng.random_range(0.0..total.max(MIN_VAL));
                     let mut pick = (0, 0.0);
-                    for (i, br) in m.wall.centerline.branches.iter().enumerate() {
+                    for (i, br) in m.wall.centerline().branches.iter().enumerate() {
                         if x <= br.length() {
                             pick = (i, x);
                             break;

@@ -171,8 +171,8 @@ impl CenterlineGraph {
         path
     }
 
-    /// Closest point on any branch (brute force over segments: the reference for
-    /// [`CenterlineIndex`](super::CenterlineIndex)).
+    /// Closest point on any branch by a scan of every segment (the definition; per-step
+    /// queries use [`CenterlineIndex`](super::CenterlineIndex)).
     pub fn project(&self, p: &Vec3) -> Option<CenterlineProjection> {
         let mut best: Option<CenterlineProjection> = None;
         for (b, br) in self.branches.iter().enumerate() {
@@ -189,12 +189,7 @@ impl CenterlineGraph {
 
 /// Projection of `p` onto segment `i` of branch `br` (index `b`).
 #[inline]
-pub(crate) fn project_on_segment(
-    br: &Branch,
-    b: usize,
-    i: usize,
-    p: &Vec3,
-) -> CenterlineProjection {
+fn project_on_segment(br: &Branch, b: usize, i: usize, p: &Vec3) -> CenterlineProjection {
     let a = br.points[i];
     let seg = br.points[i + 1] - a;
     let len2 = seg.norm_squared().max(MIN_VAL);

@@ -15,7 +15,6 @@ pub use extract::{LoopFrame, WallDistance, boundary_loops, extract_centerline, o
 pub use format::{
     FORMAT_TAG, centerline_to_json, parse_centerline_json, read_centerline_json, unit_scale,
 };
-pub(crate) use graph::project_on_segment;
 pub use graph::{Branch, CenterlineGraph, CenterlineProjection};
 pub use grid::{GridEntry, SegmentGrid};
 pub use merge::{RadiusPath, distance_to_polyline, graph_from_paths};
