@@ -355,12 +355,12 @@ impl Network {
         let mut count = 1;
         let mut d_min = hits[0].distance;
         let blend = self.blend.max(0.0);
-        for b in 0..nb {
+        for (b, &lb) in lbs.iter().enumerate().take(nb) {
             if b == first {
                 continue;
             }
             let reach = d_min + blend * self.index.radius_range(b).1 * (1.0 + 1e-9);
-            if lbs[b] > reach * (1.0 + 1e-9) {
+            if lb > reach * (1.0 + 1e-9) {
                 continue;
             }
             hits[count] = self.project(p, b);
