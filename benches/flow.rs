@@ -4,9 +4,10 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use endonav::flow::{Flow, FlowField, FlowSpec, ProfileKind, WaveformKind};
+use endonav::flow::{Flow, FlowField};
 use endonav::geometry::centerline::{Branch, CenterlineGraph};
 use endonav::math::Vec3;
+use endonav::spec::{FlowSpec, ProfileKind, WaveformKind};
 
 const R0: f64 = 1.5e-3;
 

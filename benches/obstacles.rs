@@ -59,7 +59,7 @@ fn run(sim: &mut Simulation, steps: u64) -> u64 {
 /// The teleop simulation thread on one case, paced at `rtf` for `secs` of wall time.
 fn teleop(anatomy: &str, count: u64, rtf: f64, secs: f64) {
     use endonav::Model;
-    use endonav::mdp::RunOptions;
+    use endonav::run::RunOptions;
     use endonav::teleop::{Controls, Runner, Session};
     use std::sync::Arc;
     use std::time::Duration;

@@ -4,19 +4,20 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use endonav::control::Controller;
-use endonav::mdp::{DatasetWriter, RecordSink};
+use endonav::run::{DatasetWriter, Observer};
 use endonav::task::SCENARIOS;
 use endonav::{Simulation, Spec};
 
 const STEPS: u64 = 20_000;
 
-fn run(sim: &mut Simulation, c: &mut dyn Controller, sink: &mut dyn RecordSink) {
+fn run(sim: &mut Simulation, c: &mut dyn Controller, sink: &mut dyn Observer) {
     let mut obs = sim.reset(0);
     c.reset(0);
     for _ in 0..STEPS {
         let a = c.act(&obs);
-        let out = sim.step(a).expect("bench step");
-        sink.record(out).expect("bench write");
+        sim.step(a).expect("bench step");
+        let out = sim.last_outcome();
+        sink.step(sim, out).expect("bench write");
         if out.terminated || out.truncated {
             obs = sim.reset(0);
         } else {
@@ -33,7 +34,7 @@ fn steps(cr: &mut Criterion) {
     for s in SCENARIOS {
         let spec = Spec::from_toml_layers(&[("preset", s.toml)]).expect("preset");
         let mut sim = Simulation::new(&spec).expect("compiles");
-        let mut c = spec.controller.scripted();
+        let mut c = endonav::control::Scripted::from_spec(&spec.controller);
         g.bench_function(format!("{}/bare", s.name), |b| {
             b.iter(|| run(&mut sim, &mut c, &mut ()))
         });

@@ -14,7 +14,7 @@
 use std::time::Instant;
 
 use endonav::control::Controller;
-use endonav::mdp::{DatasetWriter, RecordSink};
+use endonav::run::{DatasetWriter, Observer};
 use endonav::task::Scenario;
 use endonav::{Simulation, Spec};
 
@@ -45,9 +45,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t0 = Instant::now();
     let mut sim = Simulation::new(&spec)?;
     let setup = t0.elapsed().as_secs_f64();
-    let mut controller = spec.controller.scripted();
+    let mut controller = endonav::control::Scripted::from_spec(&spec.controller);
     let path = std::env::temp_dir().join(format!("mesh_steps_{}.csv", std::process::id()));
-    let mut sink: Box<dyn RecordSink> = if csv {
+    let mut sink: Box<dyn Observer> = if csv {
         let f = std::io::BufWriter::with_capacity(1 << 20, std::fs::File::create(&path)?);
         Box::new(DatasetWriter::new(f, false)?)
     } else {
@@ -87,7 +87,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 fn run(
     sim: &mut Simulation,
     controller: &mut dyn Controller,
-    sink: &mut dyn RecordSink,
+    sink: &mut dyn Observer,
     steps: u64,
 ) -> Result<(u64, [u64; 4]), Box<dyn std::error::Error>> {
     let mut obs = sim.reset(0);
@@ -97,8 +97,9 @@ fn run(
     let mut add = |l: &[u64; 4]| levels.iter_mut().zip(l).for_each(|(a, b)| *a += b);
     for _ in 0..steps {
         let a = controller.act(&obs);
-        let out = sim.step(a)?;
-        sink.record(out)?;
+        sim.step(a)?;
+        let out = sim.last_outcome();
+        sink.step(sim, out)?;
         if out.terminated || out.truncated {
             add(&sim.data().wall_cache.levels);
             obs = sim.reset(0);

@@ -8,7 +8,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let preset = Scenario::find("upstream").ok_or("no upstream preset")?;
     let spec = Spec::from_toml_layers(&[("upstream", preset.toml)])?;
     let mut sim = Simulation::new(&spec)?;
-    let mut controller = spec.controller.scripted();
+    let mut controller = endonav::control::Scripted::from_spec(&spec.controller);
     let mut obs = sim.reset(0);
     let x0 = obs.position.x;
     while !sim.done() {

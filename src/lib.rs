@@ -28,13 +28,12 @@ pub mod forces;
 pub mod geometry;
 pub mod integrate;
 pub mod math;
-pub mod mdp;
 pub mod model;
 pub mod obstacles;
 pub mod plot;
+pub mod run;
 pub mod sim;
 pub mod spec;
-pub mod spec_paths;
 pub mod task;
 pub mod teleop;
 

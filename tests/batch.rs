@@ -574,3 +574,77 @@ fn a_mesh_anatomy_is_one_more_entry_and_shards_merge_identically() {
     assert_eq!(m["episodes"][0]["id"], "000000-aorta-autopilot-s0");
     assert_eq!(m["counts"]["done"], 8);
 }
+
+/// A batch episode is the run folder `endonav run` writes for the same spec and seed, with
+/// obstacles on (their columns and `obstacles.csv`) and the extended columns: every file byte
+/// for byte, `summary.json` but its three wall-clock fields (a batch writes them as 0 so that
+/// its folders are reproducible).
+#[test]
+fn a_batch_episode_is_the_run_folder_of_the_same_spec_and_seed() {
+    let text = "duration = 0.1\nseeds = [3]\nextended = true\ncontrollers = [\"upstream\"]\n\
+                spec.obstacles.count = 40\nspec.obstacles.csv_every = 25\n\
+                [[anatomies]]\nname = \"d3\"\n";
+    let dir = setup(text);
+    let d = dir.path();
+    ok(d, &["batch", "b.toml", "--out", "all"]);
+    let episodes: Vec<PathBuf> = fs::read_dir(d.join("all/episodes"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    assert_eq!(episodes.len(), 1, "{episodes:?}");
+    let ep = &episodes[0];
+    fs::copy(ep.join("spec.toml"), d.join("same.toml")).unwrap();
+    ok(
+        d,
+        &[
+            "run",
+            "--spec",
+            "same.toml",
+            "--seed",
+            "3",
+            "--extended",
+            "--out",
+            "run",
+        ],
+    );
+    let run = d.join("run");
+    for name in ["spec.toml", "dataset.csv", "obstacles.csv"] {
+        let (a, b) = (
+            fs::read(ep.join(name)).unwrap(),
+            fs::read(run.join(name)).unwrap(),
+        );
+        assert!(a == b, "{name} differs ({} vs {} bytes)", a.len(), b.len());
+    }
+    let csv = fs::read_to_string(run.join("dataset.csv")).unwrap();
+    assert!(
+        csv.lines()
+            .next()
+            .unwrap()
+            .ends_with("f_obstacle_n,nearest_obstacle_m")
+    );
+    assert!(
+        fs::read_to_string(run.join("obstacles.csv"))
+            .unwrap()
+            .lines()
+            .count()
+            > 40 * 5
+    );
+    let json = |p: &Path| -> serde_json::Value {
+        let mut v: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(p.join("summary.json")).unwrap()).unwrap();
+        for k in ["wall_time_s", "steps_per_second", "real_time_factor"] {
+            v[k] = serde_json::json!(0.0);
+        }
+        v
+    };
+    assert_eq!(json(ep), json(&run));
+    let mut names: Vec<String> = fs::read_dir(ep)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["dataset.csv", "obstacles.csv", "spec.toml", "summary.json"]
+    );
+}

@@ -249,7 +249,9 @@ fn bad_inputs_are_refused_with_exit_code_2_and_no_output() {
     }
 }
 
-/// A run that blows up exits 1, names the step and the state, and leaves no dataset.csv.
+/// A run that blows up exits 1, names the step and the state, and leaves no dataset.csv and no
+/// summary: only the complete spec.toml it ran (written first, as in every run folder), from
+/// which the failure can be reproduced.
 #[test]
 fn failed_run_exits_1_and_leaves_no_dataset() {
     let dir = tempdir();
@@ -262,8 +264,13 @@ fn failed_run_exits_1_and_leaves_no_dataset() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("step") && err.contains("position"), "{err}");
-    let left: Vec<_> = fs::read_dir(dir.path().join("o")).unwrap().collect();
-    assert!(left.is_empty(), "{left:?}");
+    let left: Vec<String> = fs::read_dir(dir.path().join("o"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(left, ["spec.toml"], "{left:?}");
+    let spec = fs::read_to_string(dir.path().join("o/spec.toml")).unwrap();
+    assert!(endonav::Spec::from_toml_layers(&[("o/spec.toml", &spec)]).is_ok());
 }
 
 #[test]

@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use endonav::mdp::{RunOptions, write_run};
+use endonav::run::{RunOptions, write_run};
 use endonav::{Model, Simulation};
 
 use crate::common::{spec, tempdir};
@@ -20,8 +20,8 @@ pub fn autopilot_rate(anatomy_toml: &str, episodes: u64) -> (f64, f64, f64) {
     let mut time = 0.0;
     for seed in 0..episodes {
         let mut sim = Simulation::from_model(model.clone());
-        let mut c = s.controller.build(&model).unwrap();
-        endonav::mdp::run_episode(&mut sim, c.as_mut(), seed, &mut ()).unwrap();
+        let mut c = endonav::control::build(&s.controller, &model).unwrap();
+        endonav::run::run_episode(&mut sim, c.as_mut(), seed, &mut ()).unwrap();
         let d = sim.data();
         if d.terminated {
             reached += 1;
@@ -54,13 +54,13 @@ fn replay_reproduces_the_states_exactly() {
         "[task]\nduration = 1.0\n[actuation]\nlevitation = true\n[controller]\nkind = \"noisy\"\nnoise = \"ou\"\nnoise_std = 0.05\n",
     );
     let model = Arc::new(Model::compile(&s).unwrap());
-    let mut c = s.controller.build(&model).unwrap();
+    let mut c = endonav::control::build(&s.controller, &model).unwrap();
     let a = dir.path().join("a");
     let opts = RunOptions {
         seed: 11,
         ..Default::default()
     };
-    write_run(model, c.as_mut(), &opts, &a).unwrap();
+    write_run(model, c.as_mut(), &opts, &a, &mut ()).unwrap();
     let recorded = std::fs::read_to_string(a.join("spec.toml")).unwrap();
     let replay = format!(
         "[controller]\nkind = \"replay\"\nreplay = {:?}\n",
@@ -69,9 +69,9 @@ fn replay_reproduces_the_states_exactly() {
     let s2 =
         endonav::Spec::from_toml_layers(&[("recorded", &recorded), ("replay", &replay)]).unwrap();
     let model2 = Arc::new(Model::compile(&s2).unwrap());
-    let mut c2 = s2.controller.build(&model2).unwrap();
+    let mut c2 = endonav::control::build(&s2.controller, &model2).unwrap();
     let b = dir.path().join("b");
-    write_run(model2, c2.as_mut(), &opts, &b).unwrap();
+    write_run(model2, c2.as_mut(), &opts, &b, &mut ()).unwrap();
     let da = std::fs::read(a.join("dataset.csv")).unwrap();
     let db = std::fs::read(b.join("dataset.csv")).unwrap();
     assert!(da.len() > 10_000);
@@ -89,13 +89,13 @@ fn noisy_and_random_controllers_are_seeded() {
         let model = Arc::new(Model::compile(&s).unwrap());
         let mut files = Vec::new();
         for (name, seed) in [("a", 1), ("b", 1), ("c", 2)] {
-            let mut c = s.controller.build(&model).unwrap();
+            let mut c = endonav::control::build(&s.controller, &model).unwrap();
             let out = dir.path().join(format!("{kind}-{name}"));
             let opts = RunOptions {
                 seed,
                 ..Default::default()
             };
-            write_run(model.clone(), c.as_mut(), &opts, &out).unwrap();
+            write_run(model.clone(), c.as_mut(), &opts, &out, &mut ()).unwrap();
             files.push(std::fs::read(out.join("dataset.csv")).unwrap());
         }
         assert!(files[0] == files[1], "{kind}: same seed differs");

@@ -5,7 +5,7 @@
 //! commit b0d0dc0 (the start of the "one force evaluation, one run pipeline" rework), before
 //! any of its changes: a refactor that changes one bit of a preset's trajectory fails here.
 
-use endonav::mdp::{RunOptions, write_run};
+use endonav::run::{RunOptions, write_run};
 use endonav::task::Scenario;
 use endonav::{Model, Spec};
 use sha2::{Digest, Sha256};
@@ -45,14 +45,15 @@ fn the_five_presets_write_the_first_waves_datasets_byte_for_byte() {
         ])
         .unwrap();
         let model = std::sync::Arc::new(Model::compile(&spec).unwrap());
-        let mut controller = spec.controller.build_shared(&model).unwrap();
+        let mut controller = endonav::control::build(&spec.controller, &model).unwrap();
         let out = dir.path().join(name);
         let opts = RunOptions {
             scenario: Some(name.to_string()),
             seed: 0,
             extended: false,
+            ..RunOptions::default()
         };
-        write_run(model, controller.as_mut(), &opts, &out).unwrap();
+        write_run(model, controller.as_mut(), &opts, &out, &mut ()).unwrap();
         let bytes = std::fs::read(out.join("dataset.csv")).unwrap();
         let got = format!("{:x}", Sha256::digest(&bytes));
         assert_eq!(

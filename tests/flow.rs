@@ -5,10 +5,11 @@
 
 use std::f64::consts::{PI, TAU};
 
-use endonav::flow::{Flow, FlowField, FlowSpec, ProfileKind, Split, TableQuantity, WaveformKind};
+use endonav::flow::{Flow, FlowField};
 use endonav::forces::haberman_sayre;
 use endonav::geometry::centerline::{Branch, CenterlineGraph};
 use endonav::math::Vec3;
+use endonav::spec::{FlowSpec, ProfileKind, Split, TableQuantity, WaveformKind};
 
 /// Blood (the values the paper's simulator uses for the fluid): ρ_f \[kg/m³\], η \[Pa·s\].
 const RHO_F: f64 = 1060.0;

@@ -61,8 +61,8 @@ fn autopilot_goes_from_the_inlet_to_each_outlet_of_real_meshes() {
                 endonav::Spec::from_toml_layers(&[("base", &base), ("target", &target)]).unwrap();
             let model = Arc::new(Model::compile(&s).unwrap());
             let mut sim = Simulation::from_model(model.clone());
-            let mut c = s.controller.build(&model).unwrap();
-            endonav::mdp::run_episode(&mut sim, c.as_mut(), 0, &mut ()).unwrap();
+            let mut c = endonav::control::build(&s.controller, &model).unwrap();
+            endonav::run::run_episode(&mut sim, c.as_mut(), 0, &mut ()).unwrap();
             assert!(sim.data().terminated, "{file}: target {t:?} not reached");
         }
     }

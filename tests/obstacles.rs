@@ -5,8 +5,8 @@ use std::sync::Arc;
 use endonav::flow::FlowField;
 use endonav::geometry::centerline::{Branch, CenterlineGraph};
 use endonav::math::Vec3;
-use endonav::mdp::{DatasetWriter, EXTENDED_COLUMNS, PAPER_COLUMNS, RecordSink};
 use endonav::obstacles::{LumenCheck, ObstacleModel, ObstacleWall, ObstacleWorld};
+use endonav::run::{DatasetWriter, EXTENDED_COLUMNS, PAPER_COLUMNS};
 use endonav::{Simulation, Spec};
 
 use crate::common::spec;
@@ -230,13 +230,20 @@ fn zero_obstacles_reproduce_the_obstacle_free_run_byte_for_byte() {
 #[test]
 fn a_run_folder_gets_obstacles_csv_with_every_body_in_the_lumen() {
     use endonav::Model;
-    use endonav::mdp::{RunOptions, write_run};
+    use endonav::run::{RunOptions, write_run};
     let dir = tempfile::tempdir().unwrap();
     // 0.02 s at dt = 0.2 ms = 100 steps; rows at t = 0 and every 10th step: 11 instants.
     let s = spec("[task]\nduration = 0.02\n[obstacles]\ncount = 50\ncsv_every = 10\n");
     let model = Arc::new(Model::compile(&s).unwrap());
-    let mut c = s.controller.build(&model).unwrap();
-    let summary = write_run(model, c.as_mut(), &RunOptions::default(), dir.path()).unwrap();
+    let mut c = endonav::control::build(&s.controller, &model).unwrap();
+    let summary = write_run(
+        model,
+        c.as_mut(),
+        &RunOptions::default(),
+        dir.path(),
+        &mut (),
+    )
+    .unwrap();
     let text = std::fs::read_to_string(dir.path().join("obstacles.csv")).expect("obstacles.csv");
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("t,id,x,y,z,radius"));
@@ -262,7 +269,14 @@ fn a_run_folder_gets_obstacles_csv_with_every_body_in_the_lumen() {
     let dir2 = tempfile::tempdir().unwrap();
     let s2 = spec("[task]\nduration = 0.02\n[obstacles]\ncount = 50\n");
     let model2 = Arc::new(Model::compile(&s2).unwrap());
-    let mut c2 = s2.controller.build(&model2).unwrap();
-    write_run(model2, c2.as_mut(), &RunOptions::default(), dir2.path()).unwrap();
+    let mut c2 = endonav::control::build(&s2.controller, &model2).unwrap();
+    write_run(
+        model2,
+        c2.as_mut(),
+        &RunOptions::default(),
+        dir2.path(),
+        &mut (),
+    )
+    .unwrap();
     assert!(!dir2.path().join("obstacles.csv").exists());
 }

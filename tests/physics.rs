@@ -266,7 +266,7 @@ fn scenario(name: &str) -> Vec<endonav::StepOutcome> {
     let preset = endonav::task::Scenario::find(name).unwrap();
     let spec = Spec::from_toml_layers(&[("preset", preset.toml)]).unwrap();
     let mut s = endonav::Simulation::new(&spec).unwrap();
-    let mut c = spec.controller.scripted();
+    let mut c = endonav::control::Scripted::from_spec(&spec.controller);
     let mut obs = s.reset(0);
     let mut outs = Vec::new();
     while !s.done() {

@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use endonav::Model;
 use endonav::math::Vec3;
-use endonav::mdp::{PAPER_COLUMNS, RunOptions, Summary};
+use endonav::run::{PAPER_COLUMNS, RunOptions, Summary};
 use endonav::teleop::{HeldKeys, Request, Runner, Session, TeleopState};
 
 use crate::common::{spec, tempdir};

@@ -1,51 +1,28 @@
-"""Spec layers for the Rust simulator: TOML text, dicts, and the environment's keyword options."""
+"""Spec layers for the Rust simulator: TOML text, spec files, dicts, and the environment's keyword
+options. Dicts cross to Rust as they are and become spec layers through serde; nothing here
+writes TOML."""
 
 from __future__ import annotations
 
-import math
 import os
 from typing import Any, List, Optional, Sequence, Tuple
 
-Layer = Tuple[str, str]
+#: `(kind, origin, value)`: kind "toml" (TOML text), "file" (a spec file's path; its relative
+#: paths are relative to its folder) or "dict" (a dict of sections).
+Layer = Tuple[str, str, Any]
 
-#: Prefix of a layer's origin that marks it as read from the file named after it.
-FILE_ORIGIN = "file:"
 
-
-def _toml_value(v: Any) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        if not math.isfinite(v):
-            raise ValueError(f"spec value {v!r} is not finite")
-        return repr(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, os.PathLike):
-        return _toml_value(os.fspath(v))
+def _plain(v: Any) -> Any:
+    """`v` with numpy arrays and scalars, tuples and paths turned into plain Python values."""
+    if isinstance(v, dict):
+        return {str(k): _plain(x) for k, x in v.items()}
     if isinstance(v, (list, tuple)):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+        return [_plain(x) for x in v]
+    if isinstance(v, os.PathLike):
+        return os.fspath(v)
     if hasattr(v, "tolist"):  # numpy arrays and scalars
-        return _toml_value(v.tolist())
-    raise TypeError(f"cannot write {type(v).__name__} {v!r} into a TOML spec")
-
-
-def dict_to_toml(d: dict, prefix: str = "") -> str:
-    """A nested dict as TOML text (tables for dicts, values for everything else)."""
-    lines: List[str] = []
-    tables = []
-    for k, v in d.items():
-        if isinstance(v, dict):
-            tables.append((k, v))
-        else:
-            lines.append(f"{k} = {_toml_value(v)}")
-    out = "\n".join(lines) + ("\n" if lines else "")
-    for k, v in tables:
-        name = f"{prefix}.{k}" if prefix else k
-        out += f"\n[{name}]\n" + dict_to_toml(v, name)
-    return out
+        return _plain(v.tolist())
+    return v
 
 
 def to_layer(spec: Any, origin: str) -> Optional[Layer]:
@@ -53,17 +30,13 @@ def to_layer(spec: Any, origin: str) -> Optional[Layer]:
     if spec is None:
         return None
     if isinstance(spec, dict):
-        return (origin, dict_to_toml(spec))
+        return ("dict", origin, _plain(spec))
     if isinstance(spec, os.PathLike) or (
         isinstance(spec, str) and spec.endswith(".toml") and "\n" not in spec and os.path.isfile(spec)
     ):
-        path = os.fspath(spec)
-        with open(path, encoding="utf-8") as f:
-            # The marker tells the simulator this layer is a file: its relative paths
-            # (anatomy.file, …) are then relative to the file's folder, as for `endonav run`.
-            return (FILE_ORIGIN + path, f.read())
+        return ("file", origin, os.fspath(spec))
     if isinstance(spec, str):
-        return (origin, spec)
+        return ("toml", origin, spec)
     raise TypeError(f"spec must be TOML text, a dict or a path, not {type(spec).__name__}")
 
 
@@ -106,7 +79,7 @@ def layers(
     if task:
         extra["task"] = task
     if extra:
-        out.append(("environment options", dict_to_toml(extra)))
+        out.append(("dict", "environment options", extra))
     return out
 
 

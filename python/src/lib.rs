@@ -12,6 +12,7 @@ use std::sync::Arc;
 
 use endonav::task::{OBS_DIM, OBSERVATION_NAMES, Scenario};
 use endonav::math::Vec3;
+use endonav::spec::Layer;
 use endonav::{Model, Simulation, Spec};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -31,41 +32,44 @@ fn obs_of(sim: &Simulation) -> [f64; OBS_DIM] {
     sim.observation().vector(sim.model().anatomy())
 }
 
-/// Prefix of a layer origin naming the spec file it was read from (python/endonav/_spec.py).
-const FILE_ORIGIN: &str = "file:";
+/// One spec layer handed over by the Python package: `(kind, origin, value)` with kind
+/// `"toml"` (value: TOML text), `"file"` (value: a spec file's path; its relative paths are
+/// relative to its folder, as for `endonav run --spec`) or `"dict"` (value: a dict of
+/// sections, converted through serde — no TOML is written).
+type PyLayer<'py> = (String, String, Bound<'py, PyAny>);
 
-/// Compiles the spec made of `layers` (origin, TOML text) over the defaults, after the
-/// scenario preset `scenario` if given — the same order as `endonav run`.
-fn compile(scenario: Option<&str>, layers: &[(String, String)]) -> PyResult<Arc<Model>> {
-    let mut all: Vec<(String, String)> = Vec::new();
-    if let Some(name) = scenario {
-        let s = Scenario::find(name).ok_or_else(|| {
-            let names: Vec<_> = endonav::task::SCENARIOS.iter().map(|s| s.name).collect();
-            PyValueError::new_err(format!(
-                "unknown scenario `{name}` (known: {})",
-                names.join(", ")
-            ))
-        })?;
-        all.push((format!("scenario {name}"), s.toml.to_string()));
-    }
-    for (origin, text) in layers {
-        // A layer read from a spec file (origin "file:PATH"): its relative paths are relative
-        // to the file's folder, as for `endonav run --spec`.
-        match origin.strip_prefix(FILE_ORIGIN) {
-            Some(path) => {
-                let dir = std::path::Path::new(path)
-                    .parent()
-                    .unwrap_or_else(|| std::path::Path::new(""));
-                let text = endonav::spec_paths::rebase_text(text, path, dir)
-                    .map_err(|e| PyValueError::new_err(e.to_string()))?;
-                all.push((path.to_string(), text));
-            }
-            None => all.push((origin.clone(), text.clone())),
+fn spec_error(e: endonav::error::SpecError) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// The [`Layer`] of one Python layer.
+fn layer(kind: &str, origin: &str, value: &Bound<'_, PyAny>) -> PyResult<Layer> {
+    match kind {
+        "toml" => Layer::toml(origin, &value.extract::<String>()?).map_err(spec_error),
+        "file" => Layer::file(std::path::Path::new(&value.extract::<String>()?)).map_err(spec_error),
+        "dict" => {
+            let v: toml::Value = pythonize::depythonize(value)
+                .map_err(|e| PyValueError::new_err(format!("{origin}: {e}")))?;
+            Layer::from_serde(origin, &v).map_err(spec_error)
         }
+        other => Err(PyValueError::new_err(format!(
+            "{origin}: unknown layer kind `{other}` (toml, file or dict)"
+        ))),
     }
-    let refs: Vec<(&str, &str)> = all.iter().map(|(a, b)| (a.as_str(), b.as_str())).collect();
-    let spec = Spec::from_toml_layers(&refs).map_err(|e| PyValueError::new_err(e.to_string()))?;
-    let model = Model::compile(&spec).map_err(|e| PyValueError::new_err(e.to_string()))?;
+}
+
+/// Compiles the spec made of the scenario preset `scenario` (if given) and `layers` over the
+/// defaults, through `Spec::resolve` — the same order as `endonav run`.
+fn compile(scenario: Option<&str>, layers: &[PyLayer<'_>]) -> PyResult<Arc<Model>> {
+    let mut all = Vec::new();
+    if let Some(name) = scenario {
+        all.push(Scenario::layer_named(name).map_err(spec_error)?);
+    }
+    for (kind, origin, value) in layers {
+        all.push(layer(kind, origin, value)?);
+    }
+    let spec = Spec::resolve(&all).map_err(spec_error)?;
+    let model = Model::compile(&spec).map_err(spec_error)?;
     Ok(Arc::new(model))
 }
 
@@ -118,10 +122,11 @@ struct Sim {
 
 #[pymethods]
 impl Sim {
-    /// `Sim(scenario, layers)`: layers are `(origin, toml_text)` pairs laid over the defaults.
+    /// `Sim(scenario, layers)`: layers are `(kind, origin, value)` triples laid over the
+    /// defaults (kind `"toml"`, `"file"` or `"dict"`).
     #[new]
     #[pyo3(signature = (scenario=None, layers=Vec::new()))]
-    fn new(scenario: Option<&str>, layers: Vec<(String, String)>) -> PyResult<Self> {
+    fn new(scenario: Option<&str>, layers: Vec<PyLayer<'_>>) -> PyResult<Self> {
         Ok(Self {
             sim: Simulation::from_model(compile(scenario, &layers)?),
         })
@@ -221,7 +226,7 @@ impl VecSim {
     fn new(
         num_envs: usize,
         scenario: Option<&str>,
-        layers: Vec<(String, String)>,
+        layers: Vec<PyLayer<'_>>,
     ) -> PyResult<Self> {
         if num_envs == 0 {
             return Err(PyValueError::new_err("num_envs must be at least 1"));

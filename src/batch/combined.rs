@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::Path;
 
 use crate::batch::{BatchError, EpisodeStatus, Manifest};
-use crate::mdp::AtomicFile;
+use crate::run::AtomicFile;
 
 /// The combined dataset, in the batch folder.
 pub const COMBINED_DATASET: &str = "dataset.csv";
@@ -60,7 +60,7 @@ pub fn write_combined_dataset(out: &Path, manifest: &Manifest) -> Result<(), Bat
     }
     if header.is_none() {
         // No episode finished: still a valid CSV with the paper's columns.
-        writeln!(file, "episode,{}", crate::mdp::PAPER_COLUMNS)
+        writeln!(file, "episode,{}", crate::run::PAPER_COLUMNS)
             .map_err(|err| BatchError::io(&path, err))?;
     }
     file.commit().map_err(|e| BatchError::io(&path, e))

@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::batch::BatchError;
+use crate::spec::Layer;
 use crate::task::Scenario;
 
 /// Mesh file extensions a bare anatomy string is taken as a path for.
@@ -67,13 +68,13 @@ pub struct EntryTable {
     pub spec: Option<toml::Table>,
 }
 
-/// One resolved list entry: its name and its spec layers `(origin, toml)`.
+/// One resolved list entry: its name and its spec layers.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Entry {
     /// The name.
     pub name: String,
     /// The spec layers, in order.
-    pub layers: Vec<(String, String)>,
+    pub layers: Vec<Layer>,
 }
 
 /// The seeds of every (anatomy, controller, override) combination.
@@ -145,11 +146,7 @@ impl BatchFile {
     }
 
     /// The base layers laid under every entry: scenario, base file, inline spec.
-    pub fn base_layers(
-        &self,
-        origin: &str,
-        dir: &Path,
-    ) -> Result<Vec<(String, String)>, BatchError> {
+    pub fn base_layers(&self, origin: &str, dir: &Path) -> Result<Vec<Layer>, BatchError> {
         let mut layers = Vec::new();
         if let Some(name) = &self.scenario {
             layers.push(scenario_layer(origin, "scenario", name)?);
@@ -158,7 +155,7 @@ impl BatchFile {
             layers.push(file_layer(origin, "base", &dir.join(file))?);
         }
         if let Some(t) = &self.spec {
-            layers.push((format!("{origin}: spec"), spec_table_text(t, dir)));
+            layers.push(spec_table_layer(format!("{origin}: spec"), t, dir));
         }
         Ok(layers)
     }
@@ -265,7 +262,7 @@ fn table_entry(origin: &str, dir: &Path, key: &str, t: &EntryTable) -> Result<En
         layers.push(mesh_layer(origin, key, &dir.join(m)));
     }
     if let Some(s) = &t.spec {
-        layers.push((format!("{origin}: {key}.spec"), spec_table_text(s, dir)));
+        layers.push(spec_table_layer(format!("{origin}: {key}.spec"), s, dir));
     }
     Ok(Entry {
         name: t.name.clone(),
@@ -277,10 +274,7 @@ fn anatomy_name(origin: &str, dir: &Path, key: &str, name: &str) -> Result<Entry
     if name == "cylinder" {
         return Ok(Entry {
             name: name.into(),
-            layers: vec![(
-                format!("{origin}: {key}"),
-                "[anatomy]\nkind = \"cylinder\"\n".into(),
-            )],
+            layers: vec![Layer::new(format!("{origin}: {key}")).set("anatomy.kind", "cylinder")],
         });
     }
     let path = Path::new(name);
@@ -312,23 +306,22 @@ fn controller_name(origin: &str, _dir: &Path, key: &str, name: &str) -> Result<E
     if name == "passive" {
         return Ok(Entry {
             name: name.into(),
-            layers: vec![(
-                layer_origin,
-                "[controller]\nkind = \"scripted\"\nschedule = []\n".into(),
-            )],
+            layers: vec![
+                Layer::new(layer_origin)
+                    .set("controller.kind", "scripted")
+                    .set("controller.schedule", toml::Value::Array(Vec::new())),
+            ],
         });
     }
     if let Some(s) = Scenario::find(name) {
         // Only the preset's [controller] section: the controller, not the scenario's task.
-        let value: toml::Table = toml::from_str(s.toml)
-            .map_err(|e| BatchError::invalid(origin, format!("{key}: preset `{name}`: {e}")))?;
         let mut only = toml::Table::new();
-        if let Some(c) = value.get("controller") {
+        if let Some(c) = s.layer().table.get("controller") {
             only.insert("controller".into(), c.clone());
         }
         return Ok(Entry {
             name: name.into(),
-            layers: vec![(layer_origin, table_text(&only))],
+            layers: vec![Layer::table(layer_origin, only)],
         });
     }
     if !name.is_empty() && name.chars().all(|c| c.is_ascii_lowercase() || c == '_') {
@@ -336,7 +329,7 @@ fn controller_name(origin: &str, _dir: &Path, key: &str, name: &str) -> Result<E
         // spec is resolved, naming this entry.
         return Ok(Entry {
             name: name.into(),
-            layers: vec![(layer_origin, format!("[controller]\nkind = \"{name}\"\n"))],
+            layers: vec![Layer::new(layer_origin).set("controller.kind", name)],
         });
     }
     Err(BatchError::invalid(
@@ -347,7 +340,7 @@ fn controller_name(origin: &str, _dir: &Path, key: &str, name: &str) -> Result<E
     ))
 }
 
-fn scenario_layer(origin: &str, key: &str, name: &str) -> Result<(String, String), BatchError> {
+fn scenario_layer(origin: &str, key: &str, name: &str) -> Result<Layer, BatchError> {
     let s = Scenario::find(name).ok_or_else(|| {
         let names: Vec<_> = crate::task::SCENARIOS.iter().map(|s| s.name).collect();
         BatchError::invalid(
@@ -358,40 +351,31 @@ fn scenario_layer(origin: &str, key: &str, name: &str) -> Result<(String, String
             ),
         )
     })?;
-    Ok((format!("{origin}: {key} `{name}`"), s.toml.to_string()))
+    Ok(Layer {
+        origin: format!("{origin}: {key} `{name}`"),
+        ..s.layer()
+    })
 }
 
 /// A partial spec file named by `key`, its relative paths relative to its own folder.
-fn file_layer(origin: &str, key: &str, path: &Path) -> Result<(String, String), BatchError> {
-    crate::spec_paths::read_spec_file(path).map_err(|source| BatchError::Spec {
+fn file_layer(origin: &str, key: &str, path: &Path) -> Result<Layer, BatchError> {
+    Layer::file(path).map_err(|source| BatchError::Spec {
         origin: origin.into(),
         entry: key.into(),
         source,
     })
 }
 
-fn mesh_layer(origin: &str, key: &str, path: &Path) -> (String, String) {
-    let mut anatomy = toml::Table::new();
-    anatomy.insert("kind".into(), toml::Value::String("mesh".into()));
-    anatomy.insert(
-        "file".into(),
-        toml::Value::String(path.to_string_lossy().into_owned()),
-    );
-    let mut t = toml::Table::new();
-    t.insert("anatomy".into(), toml::Value::Table(anatomy));
-    (format!("{origin}: {key} mesh"), table_text(&t))
+fn mesh_layer(origin: &str, key: &str, path: &Path) -> Layer {
+    Layer::new(format!("{origin}: {key} mesh"))
+        .set("anatomy.kind", "mesh")
+        .set("anatomy.file", path.to_string_lossy().into_owned())
 }
 
 /// An inline spec table of the batch file, its relative file paths rebased onto the batch
-/// file's folder `dir` (as in a spec file, [`crate::spec_paths`]).
-fn spec_table_text(t: &toml::Table, dir: &Path) -> String {
-    let mut v = toml::Value::Table(t.clone());
-    crate::spec_paths::rebase_paths(&mut v, dir);
-    toml::to_string(&v).expect("a TOML table always serializes")
-}
-
-fn table_text(t: &toml::Table) -> String {
-    toml::to_string(t).expect("a TOML table always serializes")
+/// file's folder `dir` (as in a spec file, [`Layer::file`]).
+fn spec_table_layer(origin: String, t: &toml::Table, dir: &Path) -> Layer {
+    Layer::table(origin, t.clone()).rebased(dir)
 }
 
 #[cfg(test)]
@@ -453,17 +437,21 @@ spec.anatomy.diameter = 2e-3
         );
         let a = b.anatomies("b", Path::new(".")).unwrap();
         assert_eq!(a[0].name, "narrow");
+        let text = |l: &Layer| toml::to_string(&l.table).unwrap();
         assert!(
-            a[0].layers[0].1.contains("diameter = 0.002"),
+            text(&a[0].layers[0]).contains("diameter = 0.002"),
             "{:?}",
             a[0].layers
         );
         let c = b.controllers("b", Path::new(".")).unwrap();
         assert_eq!(c.len(), 3);
         // The preset contributes its controller section only, not its task.
-        assert!(c[1].layers[0].1.contains("-0.15"));
-        assert!(!c[1].layers[0].1.contains("start"));
-        assert_eq!(c[2].layers[0].1, "[controller]\nkind = \"autopilot\"\n");
+        assert!(text(&c[1].layers[0]).contains("-0.15"));
+        assert!(!text(&c[1].layers[0]).contains("start"));
+        assert_eq!(
+            text(&c[2].layers[0]),
+            "[controller]\nkind = \"autopilot\"\n"
+        );
     }
 
     #[test]

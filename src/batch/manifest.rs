@@ -7,7 +7,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::batch::{BatchError, PlannedEpisode, Shard};
-use crate::mdp::{AtomicFile, Summary};
+use crate::run::{AtomicFile, Summary};
 
 /// The manifest format tag.
 pub const FORMAT: &str = "endonav-batch/1";

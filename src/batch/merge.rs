@@ -6,7 +6,7 @@ use crate::batch::{
     BatchError, EpisodeStatus, MANIFEST, Manifest, PlannedEpisode, Shard, TIMINGS, Timings,
     finalize,
 };
-use crate::mdp::AtomicFile;
+use crate::run::AtomicFile;
 
 /// Merges the shard manifests found in `inputs` (folders; the same folder may hold several
 /// shards) into `out` (which may be one of them): copies every episode folder, writes

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use crate::batch::{BatchError, BatchFile, BatchHeader, Entry, fnv1a64};
 use crate::geometry::Anatomy;
 use crate::model::Model;
-use crate::spec::Spec;
+use crate::spec::{Layer, Spec};
 
 /// One episode of the plan: a spec (by index into [`Plan::models`]) and a seed.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -93,10 +93,7 @@ impl Plan {
                 ));
             }
             // Under the entries, so an override can change it.
-            base.push((
-                format!("{origin}: duration"),
-                format!("[task]\nduration = {d:?}\n"),
-            ));
+            base.push(Layer::new(format!("{origin}: duration")).set("task.duration", d));
         }
         // Each layer alone over the base, so an error names the entry that causes it.
         resolve(origin, "the base spec", &[&base])?;
@@ -142,15 +139,16 @@ impl Plan {
                     let index = match by_text.get(&text) {
                         Some(&i) => i,
                         None => {
-                            let model = compile(origin, &what, &spec, &mut anatomy_cache)?;
-                            spec.controller
-                                .build(&model)
-                                .map_err(|source| BatchError::Spec {
+                            let model =
+                                Arc::new(compile(origin, &what, &spec, &mut anatomy_cache)?);
+                            crate::control::build(&spec.controller, &model).map_err(|source| {
+                                BatchError::Spec {
                                     origin: origin.into(),
                                     entry: what.clone(),
                                     source,
-                                })?;
-                            models.push(Arc::new(model));
+                                }
+                            })?;
+                            models.push(model);
                             hashes.push(fnv1a64(text.as_bytes()));
                             spec_toml.push(text.clone());
                             by_text.insert(text, models.len() - 1);
@@ -208,16 +206,9 @@ impl Plan {
     }
 }
 
-fn resolve(
-    origin: &str,
-    what: &str,
-    groups: &[&Vec<(String, String)>],
-) -> Result<Spec, BatchError> {
-    let refs: Vec<(&str, &str)> = groups
-        .iter()
-        .flat_map(|g| g.iter().map(|(a, b)| (a.as_str(), b.as_str())))
-        .collect();
-    Spec::from_toml_layers(&refs).map_err(|source| BatchError::Spec {
+fn resolve(origin: &str, what: &str, groups: &[&Vec<Layer>]) -> Result<Spec, BatchError> {
+    let layers: Vec<Layer> = groups.iter().flat_map(|g| g.iter().cloned()).collect();
+    Spec::resolve(&layers).map_err(|source| BatchError::Spec {
         origin: origin.into(),
         entry: what.into(),
         source,

@@ -13,7 +13,7 @@ use crate::batch::{
     timings_name, write_episode,
 };
 use crate::error::RunError;
-use crate::mdp::AtomicFile;
+use crate::run::AtomicFile;
 
 /// Observes a batch as it runs (the CLI draws a progress bar); every method has a no-op default.
 pub trait Progress: Sync {
@@ -168,7 +168,6 @@ pub fn run_batch(
             let _ = std::fs::remove_file(dir.join("error.json"));
             let result = write_episode(
                 plan.models[e.spec].clone(),
-                &plan.spec_toml[e.spec],
                 e.seed,
                 plan.header.scenario.as_deref(),
                 plan.header.extended,
@@ -197,7 +196,7 @@ pub fn run_batch(
     let wall = clock.elapsed().as_secs_f64();
     progress.finish();
     // The episodes' files were renamed into place unsynced: make them durable at once.
-    crate::mdp::sync_filesystem(out).map_err(|e| BatchError::io(out, e))?;
+    crate::run::sync_filesystem(out).map_err(|e| BatchError::io(out, e))?;
 
     let manifest = Manifest::scan(&plan.header, opts.shard, &selection, out);
     manifest.write(&manifest_path)?;

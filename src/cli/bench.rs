@@ -3,7 +3,7 @@
 use std::time::Instant;
 
 use endonav::Simulation;
-use endonav::mdp::{DatasetWriter, RecordSink, run_episode};
+use endonav::run::{DatasetWriter, Observer, run_episode};
 use endonav::task::SCENARIOS;
 
 use crate::cli::run::resolve_spec;
@@ -30,7 +30,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         if args.scenario.as_deref().is_some_and(|n| n != s.name) {
             continue;
         }
-        let spec = resolve_spec(Some(s.name), None, &[])?;
+        let spec = resolve_spec(Some(s.name), None, Vec::new())?;
         let mut sim = Simulation::new(&spec)?;
         let dt = sim.model().dt();
         let bare = measure(&mut sim, &spec, args.seconds, || Ok(Box::new(())))?;
@@ -63,13 +63,13 @@ fn measure(
     sim: &mut Simulation,
     spec: &endonav::Spec,
     seconds: f64,
-    mut sink: impl FnMut() -> anyhow::Result<Box<dyn RecordSink>>,
+    mut sink: impl FnMut() -> anyhow::Result<Box<dyn Observer>>,
 ) -> anyhow::Result<f64> {
     let start = Instant::now();
     let mut steps = 0u64;
     let mut seed = 0;
     while start.elapsed().as_secs_f64() < seconds {
-        let mut controller = spec.controller.scripted();
+        let mut controller = endonav::control::Scripted::from_spec(&spec.controller);
         let mut s = sink()?;
         let r = run_episode(sim, &mut controller, seed, s.as_mut())?;
         steps += r.steps;

@@ -18,7 +18,7 @@ pub struct ParamsArgs {
 
 /// Prints the complete spec as TOML.
 pub fn run(args: ParamsArgs) -> anyhow::Result<()> {
-    let spec = resolve_spec(args.scenario.as_deref(), args.spec.as_deref(), &[])?;
+    let spec = resolve_spec(args.scenario.as_deref(), args.spec.as_deref(), Vec::new())?;
     let _ = write!(std::io::stdout().lock(), "{}", spec.to_toml());
     Ok(())
 }

@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use anyhow::Context;
-use endonav::mdp::{RunOptions, Summary, write_run};
+use endonav::run::{RunOptions, Summary, write_run};
+use endonav::spec::Layer;
 use endonav::task::Scenario;
 use endonav::{Model, Spec};
 
@@ -67,23 +68,20 @@ pub struct RunConfig {
 pub fn resolve_spec(
     scenario: Option<&str>,
     spec_file: Option<&Path>,
-    extra: &[String],
+    extra: Vec<Layer>,
 ) -> anyhow::Result<Spec> {
-    resolve_spec_layers(&[], scenario, spec_file, extra)
+    resolve_spec_layers(Vec::new(), scenario, spec_file, extra)
 }
 
-/// Defaults ← `pre` layers ← scenario preset ← spec file ← extra layers.
+/// Defaults ← `pre` layers ← scenario preset ← spec file ← extra layers, through
+/// [`Spec::resolve`].
 pub fn resolve_spec_layers(
-    pre: &[String],
+    pre: Vec<Layer>,
     scenario: Option<&str>,
     spec_file: Option<&Path>,
-    extra: &[String],
+    extra: Vec<Layer>,
 ) -> anyhow::Result<Spec> {
-    let mut layers: Vec<(String, String)> = pre
-        .iter()
-        .enumerate()
-        .map(|(i, l)| (format!("command-line anatomy {}", i + 1), l.clone()))
-        .collect();
+    let mut layers = pre;
     if let Some(name) = scenario {
         let s = Scenario::find(name).ok_or_else(|| {
             let names: Vec<_> = endonav::task::SCENARIOS.iter().map(|s| s.name).collect();
@@ -92,20 +90,26 @@ pub fn resolve_spec_layers(
                 names.join(", ")
             ))
         })?;
-        layers.push((format!("scenario {name}"), s.toml.to_string()));
+        layers.push(s.layer());
     }
     if let Some(path) = spec_file {
         // Relative file paths in a spec file are relative to its folder.
-        layers.push(endonav::spec_paths::read_spec_file(path)?);
+        layers.push(Layer::file(path)?);
     }
-    for (i, l) in extra.iter().enumerate() {
-        layers.push((format!("command-line option {}", i + 1), l.clone()));
+    layers.extend(extra);
+    Ok(Spec::resolve(&layers)?)
+}
+
+/// The layer of `--anatomy FILE` (and `--units`): a vessel mesh, with start and target
+/// "auto" (a preset or the spec may still set them).
+pub fn mesh_layer(file: &Path, units: Option<&str>) -> Layer {
+    let mut layer = Layer::new("--anatomy")
+        .set("anatomy.kind", "mesh")
+        .set("anatomy.file", file.display().to_string());
+    if let Some(u) = units {
+        layer = layer.set("anatomy.units", u);
     }
-    let refs: Vec<(&str, &str)> = layers
-        .iter()
-        .map(|(a, b)| (a.as_str(), b.as_str()))
-        .collect();
-    Ok(Spec::from_toml_layers(&refs)?)
+    layer.set("task.start", "auto").set("task.target", "auto")
 }
 
 impl RunArgs {
@@ -118,27 +122,21 @@ impl RunArgs {
                     BadInput(format!("--duration {d}: must be a finite time > 0 s")).into(),
                 );
             }
-            extra.push(format!("[task]\nduration = {d:?}\n"));
+            extra.push(Layer::new("command-line option --duration").set("task.duration", d));
         }
         if let Some(kind) = &self.controller {
-            extra.push(format!("[controller]\nkind = {kind:?}\n"));
+            extra.push(
+                Layer::new("command-line option --controller")
+                    .set("controller.kind", kind.as_str()),
+            );
         }
         let mut pre = Vec::new();
         if let Some(file) = &self.anatomy {
-            let mut layer = format!(
-                "[anatomy]\nkind = \"mesh\"\nfile = {:?}\n",
-                file.display().to_string()
-            );
-            if let Some(u) = &self.units {
-                layer += &format!("units = {u:?}\n");
-            }
-            layer += "[task]\nstart = \"auto\"\ntarget = \"auto\"\n";
-            pre.push(layer);
+            pre.push(mesh_layer(file, self.units.as_deref()));
         } else if self.units.is_some() {
             return Err(BadInput("--units needs --anatomy FILE".into()).into());
         }
-        let spec =
-            resolve_spec_layers(&pre, self.scenario.as_deref(), self.spec.as_deref(), &extra)?;
+        let spec = resolve_spec_layers(pre, self.scenario.as_deref(), self.spec.as_deref(), extra)?;
         Ok(RunConfig {
             spec,
             scenario: self.scenario.clone(),
@@ -166,7 +164,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
 /// Compiles, runs and writes `dataset.csv`, `spec.toml`, `summary.json` (each atomically).
 pub fn execute(cfg: &RunConfig) -> anyhow::Result<Summary> {
     let model = Arc::new(Model::compile(&cfg.spec)?);
-    let mut controller = cfg.spec.controller.build_shared(&model)?;
+    let mut controller = endonav::control::build(&cfg.spec.controller, &model)?;
     if cfg.out.exists() && !cfg.out.is_dir() {
         return Err(BadInput(format!(
             "--out {}: exists and is not a folder",
@@ -180,8 +178,9 @@ pub fn execute(cfg: &RunConfig) -> anyhow::Result<Summary> {
         scenario: cfg.scenario.clone(),
         seed: cfg.seed,
         extended: cfg.extended,
+        ..RunOptions::default()
     };
-    write_run(model, controller.as_mut(), &opts, &cfg.out).with_context(|| {
+    write_run(model, controller.as_mut(), &opts, &cfg.out, &mut ()).with_context(|| {
         format!(
             "the run into {} failed; no dataset was written",
             cfg.out.display()

@@ -4,11 +4,12 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use endonav::Model;
-use endonav::mdp::RunOptions;
+use endonav::run::RunOptions;
 use endonav::teleop::{Session, TeleopState};
 
 use crate::cli::BadInput;
-use crate::cli::run::resolve_spec_layers;
+use crate::cli::run::{mesh_layer, resolve_spec_layers};
+use endonav::spec::Layer;
 
 /// Arguments of `endonav teleop`.
 #[derive(Debug, clap::Args)]
@@ -44,17 +45,14 @@ pub struct TeleopArgs {
 /// The anatomy file as a spec layer: a TOML file with an `[anatomy]` section (its relative
 /// paths relative to its folder), or a vessel mesh (STL, OBJ, VTP) with start and target
 /// "auto", as `run --anatomy` takes it.
-fn anatomy_layer(path: &std::path::Path) -> anyhow::Result<String> {
+fn anatomy_layer(path: &std::path::Path) -> anyhow::Result<Layer> {
     let is_toml = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("toml"));
     if !is_toml {
-        return Ok(format!(
-            "[anatomy]\nkind = \"mesh\"\nfile = {:?}\n[task]\nstart = \"auto\"\ntarget = \"auto\"\n",
-            path.display().to_string()
-        ));
+        return Ok(mesh_layer(path, None));
     }
-    Ok(endonav::spec_paths::read_spec_file(path)?.1)
+    Ok(Layer::file(path)?)
 }
 
 /// Opens the panel; returns when the window is closed.
@@ -72,13 +70,15 @@ pub fn run(args: TeleopArgs) -> anyhow::Result<()> {
     if let Some(a) = &args.anatomy {
         pre.push(anatomy_layer(a)?);
     }
-    let extra = vec![format!("[task]\nduration = {:?}\n", args.duration)];
-    let spec = resolve_spec_layers(&pre, args.scenario.as_deref(), args.spec.as_deref(), &extra)?;
+    let extra =
+        vec![Layer::new("command-line option --duration").set("task.duration", args.duration)];
+    let spec = resolve_spec_layers(pre, args.scenario.as_deref(), args.spec.as_deref(), extra)?;
     let model = Arc::new(Model::compile(&spec)?);
     let opts = RunOptions {
         scenario: args.scenario.clone(),
         seed: args.seed,
         extended: args.extended,
+        ..RunOptions::default()
     };
     let session = Session::new(model.clone(), opts);
     let state = TeleopState::new(&model, args.out.clone());

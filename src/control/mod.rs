@@ -3,6 +3,7 @@
 //! gradients, replay of a recorded dataset, and ONNX policies (feature `onnx`).
 
 mod autopilot;
+mod build;
 mod controller;
 mod noisy;
 #[cfg(feature = "onnx")]
@@ -11,15 +12,14 @@ mod random;
 mod replay;
 mod route;
 mod scripted;
-mod spec;
 
 pub use autopilot::{Autopilot, AutopilotParams};
+pub use build::build;
 pub use controller::Controller;
-pub use noisy::{NoiseKind, Noisy};
+pub use noisy::Noisy;
 #[cfg(feature = "onnx")]
 pub use onnx::OnnxPolicy;
 pub use random::RandomGradients;
 pub use replay::Replay;
 pub use route::Route;
 pub use scripted::Scripted;
-pub use spec::{ControllerKind, ControllerSpec};

@@ -7,17 +7,8 @@ use rand_distr::{Distribution, StandardNormal};
 use crate::actuation::Action;
 use crate::control::{Autopilot, Controller};
 use crate::math::{Real, Vec3};
+use crate::spec::NoiseKind;
 use crate::task::Observation;
-
-/// The kind of noise.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum NoiseKind {
-    /// Independent N(0, σ²) per step and component.
-    Gaussian,
-    /// Ornstein–Uhlenbeck: dx = −θ x dt + σ √(2θ) dW, stationary standard deviation σ.
-    Ou,
-}
 
 /// Autopilot + noise of standard deviation `std` \[T/m\].
 #[derive(Clone, Debug)]

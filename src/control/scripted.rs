@@ -3,6 +3,7 @@
 use crate::actuation::Action;
 use crate::control::Controller;
 use crate::math::{Real, Vec3};
+use crate::spec::ControllerSpec;
 use crate::task::Observation;
 
 /// Holds `gradient[i]` from `times[i]` until the next time \[s\], \[T/m\].
@@ -21,6 +22,16 @@ impl Scripted {
             segments,
             cursor: 0,
         }
+    }
+
+    /// The schedule of a `[controller]` spec (`schedule` rows `[t, ∇B_x, ∇B_y, ∇B_z]`).
+    pub fn from_spec(spec: &ControllerSpec) -> Self {
+        Self::new(
+            spec.schedule
+                .iter()
+                .map(|r| (r[0], Vec3::new(r[1], r[2], r[3])))
+                .collect(),
+        )
     }
 
     /// The gradient scheduled at time `t` \[s\].

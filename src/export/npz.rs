@@ -11,7 +11,7 @@ use crate::export::ExportError;
 
 /// Writes an `.npz` atomically. Members are stored uncompressed with the zip epoch
 /// (1980-01-01) as their time, so the same arrays give the same bytes. Like
-/// [`crate::mdp::AtomicFile`] (which cannot be used: the zip writer needs `Seek`) it writes a
+/// [`crate::run::AtomicFile`] (which cannot be used: the zip writer needs `Seek`) it writes a
 /// temporary file and renames it on commit; dropped uncommitted, it removes the temporary.
 pub struct NpzWriter {
     zip: Option<ZipWriter<File>>,

@@ -11,10 +11,10 @@ use std::sync::Arc;
 
 use crate::flow::network::{self, BranchHit, FlowBranch};
 use crate::flow::profile::Profile;
-use crate::flow::spec::{FlowSpec, ProfileKind, TableQuantity, WaveformKind};
 use crate::flow::womersley::Womersley;
 use crate::geometry::centerline::{CenterlineGraph, CenterlineIndex, SegmentGrid};
 use crate::math::Vec3;
+use crate::spec::{FlowSpec, ProfileKind, TableQuantity, WaveformKind};
 
 /// Time step of the provided [`FlowField::acceleration`] central difference \[s\].
 pub const FD_TIME_STEP: f64 = 1e-6;
@@ -516,7 +516,7 @@ mod tests {
     use rand::{Rng, SeedableRng};
 
     use super::*;
-    use crate::flow::spec::FlowSpec;
+    use crate::spec::FlowSpec;
 
     /// The branch-pruned `nearest` blends exactly what the scan of every branch blends: the
     /// velocity and the local radius are equal bit for bit, on the shipped bifurcation

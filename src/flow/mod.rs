@@ -12,7 +12,6 @@ mod field;
 mod network;
 mod profile;
 mod rotor;
-mod spec;
 mod waveform;
 mod womersley;
 
@@ -21,6 +20,5 @@ pub use field::{FD_SPACE_STEP, FD_TIME_STEP, Flow, FlowField, Network};
 pub use network::{BranchHit, FlowBranch};
 pub use profile::Profile;
 pub use rotor::{FlowPhase, RESYNC, SinusoidRotor};
-pub use spec::{FlowSpec, ProfileKind, Split, SplitRule, TableQuantity, WaveformKind};
 pub use waveform::Waveform;
 pub use womersley::{ALPHA_MAX, Shape as WomersleyShape, Womersley};

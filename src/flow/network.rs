@@ -3,9 +3,9 @@
 //! [`CenterlineIndex`].
 
 use crate::error::SpecError;
-use crate::flow::spec::Split;
 use crate::geometry::centerline::{CenterlineIndex, SegmentHit};
 use crate::math::{MIN_VAL, Vec3};
+use crate::spec::Split;
 
 /// One branch as the flow field sees it: smoothed tangents, radii and taper per point, and its
 /// flow share (the segments themselves are the index's).
@@ -264,8 +264,8 @@ pub fn build(index: &CenterlineIndex, split: &Split) -> Result<Vec<FlowBranch>, 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::flow::spec::SplitRule;
     use crate::geometry::centerline::{Branch, CenterlineGraph};
+    use crate::spec::SplitRule;
 
     /// Inlet 0 → {1, 2}, 1 → {3, 4}: a two-level tree, linked by `children` lists only.
     fn tree() -> CenterlineGraph {

@@ -4,20 +4,16 @@
 //! Stokes drag toward the local flow, colliding with the wall and each other through rapier,
 //! and touching the robot through a Hertz law that acts on both.
 
-mod csv;
 mod model;
 mod near;
 mod rapier_set;
 mod shape;
-mod spec;
 mod tube;
 mod wall;
 mod world;
 
-pub use csv::{OBSTACLE_COLUMNS, ObstacleCsvWriter};
 pub use model::{ObstacleModel, ObstacleModelRef};
 pub use shape::ObstacleGeometry;
-pub use spec::{MAX_OBSTACLES, ObstacleShape, ObstacleSpec};
 pub use tube::tube_mesh;
 pub use wall::{LumenCheck, ObstacleWall};
 pub use world::{ObstacleCounters, ObstacleState, ObstacleWorld};

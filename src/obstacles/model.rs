@@ -9,8 +9,9 @@ use crate::error::SpecError;
 use crate::forces::ObstacleContactLaw;
 use crate::geometry::Anatomy;
 use crate::math::{Real, Vec3, to_parry};
-use crate::obstacles::{ObstacleGeometry, ObstacleSpec, ObstacleWall};
+use crate::obstacles::{ObstacleGeometry, ObstacleWall};
 use crate::spec::Spec;
+use crate::spec::{MAX_OBSTACLES, ObstacleSpec};
 
 /// Everything about the obstacles that is fixed for a run.
 #[derive(Clone, Debug)]
@@ -75,14 +76,14 @@ impl ObstacleModel {
         let count = if o.volume_fraction > 0.0 {
             let r = nominal_radius;
             let n = (o.volume_fraction * PI * r * r * window / geometry.volume).round();
-            if n > crate::obstacles::MAX_OBSTACLES as Real {
+            if n > MAX_OBSTACLES as Real {
                 return Err(SpecError::invalid(
                     "obstacles.volume_fraction",
                     o.volume_fraction,
                     &format!(
                         "gives {n:.3e} bodies in a {window} m window; at most {} are simulated \
                          (shorten obstacles.window or raise obstacles.scale)",
-                        crate::obstacles::MAX_OBSTACLES
+                        MAX_OBSTACLES
                     ),
                 ));
             }

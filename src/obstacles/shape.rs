@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 use rapier3d_f64::prelude::ColliderBuilder;
 
 use crate::math::Real;
-use crate::obstacles::{ObstacleShape, ObstacleSpec};
+use crate::spec::{ObstacleShape, ObstacleSpec};
 
 /// The rounded rim of the disc as a fraction of its half thickness \[-\].
 const RIM_FRACTION: Real = 0.5;
@@ -30,7 +30,8 @@ impl ObstacleGeometry {
     /// The geometry a spec describes.
     ///
     /// ```
-    /// use endonav::obstacles::{ObstacleGeometry, ObstacleSpec};
+    /// use endonav::obstacles::ObstacleGeometry;
+    /// use endonav::spec::ObstacleSpec;
     /// // A 7.8 µm × 2.5 µm disc with a 0.625 µm rim, by hand: core π·3.275²·2.5 = 84.2,
     /// // band π·(3.9² − 3.275²)·1.25 = 17.6, rim 2π·3.54·(π·0.625²/2) = 13.7 (µm³), so
     /// // V ≈ 1.155e-16 m³ and r_eq = (3V/4π)^{1/3} ≈ 3.02 µm.

@@ -3,6 +3,9 @@
 //! A preset is a partial TOML spec laid over the defaults, before the user's `--spec` file, so
 //! anything in it can be overridden.
 
+use crate::error::SpecError;
+use crate::spec::Layer;
+
 /// A named preset.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Scenario {
@@ -18,6 +21,28 @@ impl Scenario {
     /// The preset of that name.
     pub fn find(name: &str) -> Option<&'static Scenario> {
         SCENARIOS.iter().find(|s| s.name == name)
+    }
+
+    /// The preset's spec layer (origin `scenario NAME`).
+    pub fn layer(&self) -> Layer {
+        Layer::toml(format!("scenario {}", self.name), self.toml)
+            .expect("every preset is valid TOML (tested)")
+    }
+
+    /// The layer of the preset named `name`; an unknown name is refused listing the known
+    /// ones.
+    pub fn layer_named(name: &str) -> Result<Layer, SpecError> {
+        match Self::find(name) {
+            Some(s) => Ok(s.layer()),
+            None => {
+                let names: Vec<_> = SCENARIOS.iter().map(|s| s.name).collect();
+                Err(SpecError::invalid(
+                    "scenario",
+                    name,
+                    &format!("unknown scenario (known: {})", names.join(", ")),
+                ))
+            }
+        }
     }
 }
 
@@ -114,3 +139,24 @@ schedule = [
 "#,
     },
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spec::Spec;
+
+    #[test]
+    fn every_preset_is_a_valid_layer_and_unknown_names_are_listed() {
+        for s in SCENARIOS {
+            let spec = Spec::resolve(&[s.layer()]).unwrap();
+            assert_eq!(
+                spec.controller.kind,
+                crate::spec::ControllerKind::Scripted,
+                "{}",
+                s.name
+            );
+        }
+        let e = Scenario::layer_named("sideways").unwrap_err().to_string();
+        assert!(e.contains("sideways") && e.contains("multiaxial"), "{e}");
+    }
+}

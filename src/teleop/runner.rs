@@ -12,7 +12,7 @@ use std::time::{Duration, Instant};
 
 use crate::forces::Law;
 use crate::math::{Real, Vec3};
-use crate::mdp::Summary;
+use crate::run::Summary;
 use crate::sim::StepOutcome;
 use crate::teleop::scene::{Sphere, obstacle_spheres};
 use crate::teleop::{Controls, Request, Session};

@@ -5,8 +5,8 @@ use std::sync::Arc;
 
 use crate::error::{RunError, SpecError, StepError};
 use crate::math::Vec3;
-use crate::mdp::{AtomicFile, DatasetWriter, EpisodeResult, RecordSink, RunOptions, Summary};
 use crate::model::Model;
+use crate::run::{Observer, Recorder, RunOptions, Summary};
 use crate::sim::{Simulation, StepOutcome};
 use crate::teleop::Request;
 
@@ -23,12 +23,13 @@ pub enum TeleopError {
 
 /// The simulation of a teleoperation session and the full record of its current episode.
 ///
-/// Every [`StepOutcome`] since the last reset is kept, so an export writes one row per
-/// simulated step, exactly as `endonav run` would have written them.
+/// Every [`StepOutcome`] since the last reset is kept (a [`Recorder`]), so an export writes
+/// the run folder `endonav run` would have written: one row per simulated step, the obstacles
+/// at the recorded steps.
 #[derive(Clone, Debug)]
 pub struct Session {
     sim: Simulation,
-    record: Vec<StepOutcome>,
+    record: Recorder,
     opts: RunOptions,
     /// Wall-clock time spent in this episode while not paused \[s\].
     pub wall_time_s: f64,
@@ -39,9 +40,12 @@ impl Session {
     pub fn new(model: Arc<Model>, opts: RunOptions) -> Self {
         let mut sim = Simulation::from_model(model);
         sim.reset(opts.seed);
+        let mut record = Recorder::new(&sim);
+        // Only buffers in memory: cannot fail.
+        let _ = record.reset(&sim);
         Self {
             sim,
-            record: Vec::new(),
+            record,
             opts,
             wall_time_s: 0.0,
         }
@@ -54,7 +58,7 @@ impl Session {
 
     /// Every step of the current episode, oldest first.
     pub fn record(&self) -> &[StepOutcome] {
-        &self.record
+        self.record.outcomes()
     }
 
     /// Whether the episode has ended (target reached, time limit, or left the vessel).
@@ -68,14 +72,15 @@ impl Session {
             return Ok(None);
         }
         let out = *self.sim.step(command)?;
-        self.record.push(out);
+        // Only buffers in memory: cannot fail.
+        let _ = self.record.step(&self.sim, &out);
         Ok(Some(out))
     }
 
     /// A new episode at the spec's start with the same seed; the record is cleared.
     pub fn reset(&mut self) {
         self.sim.reset(self.opts.seed);
-        self.record.clear();
+        let _ = self.record.reset(&self.sim);
         self.wall_time_s = 0.0;
     }
 
@@ -107,36 +112,14 @@ impl Session {
         Ok(None)
     }
 
-    /// Writes the current episode into the folder `out` (created if needed) like `endonav run`:
-    /// `dataset.csv` (one row per recorded step), `spec.toml`, `summary.json`, each atomically.
+    /// Writes the current episode into the folder `out` (created if needed): the run folder
+    /// `endonav run` writes ([`crate::run::RunFolder`]), each file atomic.
     ///
     /// `spec.toml` holds the spec in force at export time; a levitation toggled during the
     /// episode shows in the dataset's `grad_bz` column, which records the applied gradient.
     pub fn export(&self, out: &Path) -> Result<Summary, RunError> {
-        std::fs::create_dir_all(out)?;
-        let file = AtomicFile::create(&out.join("dataset.csv"))?;
-        let mut writer = DatasetWriter::new(file, self.opts.extended)?;
-        for o in &self.record {
-            writer.record(o)?;
-        }
-        writer.into_inner()?.commit()?;
-        let result = EpisodeResult {
-            steps: self.record.len() as u64,
-            wall_time_s: self.wall_time_s,
-        };
-        let summary = Summary::of(
-            &self.sim,
-            &result,
-            self.opts.scenario.as_deref(),
-            self.opts.extended,
-        );
-        AtomicFile::write_all(
-            &out.join("spec.toml"),
-            self.sim.model().spec().to_toml().as_bytes(),
-        )?;
-        let json = serde_json::to_string_pretty(&summary).map_err(std::io::Error::other)? + "\n";
-        AtomicFile::write_all(&out.join("summary.json"), json.as_bytes())?;
-        Ok(summary)
+        self.record
+            .write_folder(&self.sim, out, &self.opts, self.wall_time_s)
     }
 }
 

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::mdp::EpisodeResult;
+use crate::run::EpisodeResult;
 use crate::sim::Simulation;
 
 /// The episode summary written next to `dataset.csv`.

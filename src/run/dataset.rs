@@ -3,7 +3,8 @@
 use std::io::{self, Write};
 
 use crate::forces::Law;
-use crate::sim::StepOutcome;
+use crate::run::Observer;
+use crate::sim::{Simulation, StepOutcome};
 
 /// The paper's 12 columns, in order.
 pub const PAPER_COLUMNS: &str = "t,x,y,z,v_x,v_y,v_z,v_fluid,grad_bx,grad_by,grad_bz,reward";
@@ -25,20 +26,6 @@ const CHUNK: usize = 1 << 20;
 
 /// Room kept for one more row past [`CHUNK`]: 24 columns of at most 24 bytes and a comma.
 const ROW_MAX: usize = 24 * 25;
-
-/// Receives one record per committed step.
-pub trait RecordSink {
-    /// Called once per committed step.
-    fn record(&mut self, out: &StepOutcome) -> io::Result<()>;
-}
-
-/// No observer.
-impl RecordSink for () {
-    #[inline]
-    fn record(&mut self, _out: &StepOutcome) -> io::Result<()> {
-        Ok(())
-    }
-}
 
 /// Writes `dataset.csv` rows. Every float is printed in the shortest form that parses back to
 /// the same f64 (zmij), so the file is exact and byte-reproducible.
@@ -159,8 +146,16 @@ impl<W: Write> DatasetWriter<W> {
     }
 }
 
-impl<W: Write> RecordSink for DatasetWriter<W> {
-    fn record(&mut self, o: &StepOutcome) -> io::Result<()> {
+impl<W: Write> Observer for DatasetWriter<W> {
+    #[inline]
+    fn step(&mut self, _sim: &Simulation, out: &StepOutcome) -> io::Result<()> {
+        self.record(out)
+    }
+}
+
+impl<W: Write> DatasetWriter<W> {
+    /// Appends the row of one step.
+    pub fn record(&mut self, o: &StepOutcome) -> io::Result<()> {
         let p = o.position;
         let v = o.velocity;
         let g = o.gradient;

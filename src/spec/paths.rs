@@ -4,12 +4,10 @@
 //! replay, an ONNX policy). When the spec comes from a file, a relative path in it means "next
 //! to this file", as in Cargo manifests: `endonav run --spec exp/spec.toml` with
 //! `file = "aorta.stl"` reads `exp/aorta.stl` whatever the working directory. Specs given as
-//! text (command-line `--set`-style layers, the Python binding) keep paths relative to the
-//! working directory.
+//! text or as tables (command-line options, the Python binding's dicts) keep paths relative to
+//! the working directory. [`crate::spec::Layer::file`] applies [`rebase_paths`].
 
 use std::path::Path;
-
-use crate::error::SpecError;
 
 /// The dotted keys whose values are file paths.
 pub const PATH_KEYS: [&str; 5] = [
@@ -44,40 +42,24 @@ pub fn rebase_paths(value: &mut toml::Value, dir: &Path) {
     }
 }
 
-/// The TOML `text` of the spec file `origin` (for errors) found in `dir`, with its relative
-/// paths rebased onto `dir` ([`rebase_paths`]), as TOML text again.
-pub fn rebase_text(text: &str, origin: &str, dir: &Path) -> Result<String, SpecError> {
-    let mut value: toml::Value = toml::from_str(text).map_err(|e| SpecError::Parse {
-        origin: origin.to_string(),
-        message: e.to_string(),
-    })?;
-    rebase_paths(&mut value, dir);
-    Ok(toml::to_string(&value).expect("a parsed TOML document always serializes"))
-}
-
-/// Reads the spec file at `path` with its relative paths rebased onto its folder; returns
-/// `(origin, text)`, a layer for [`Spec::from_toml_layers`](crate::spec::Spec::from_toml_layers).
-pub fn read_spec_file(path: &Path) -> Result<(String, String), SpecError> {
-    let text = std::fs::read_to_string(path).map_err(|source| SpecError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    let origin = path.display().to_string();
-    let dir = path.parent().unwrap_or_else(|| Path::new(""));
-    let text = rebase_text(&text, &origin, dir)?;
-    Ok((origin, text))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::SpecError;
+    use crate::spec::Layer;
+
+    /// The layer's table as TOML, rebased onto `dir`.
+    fn rebase_text(text: &str, dir: &Path) -> String {
+        let layer = Layer::toml("t.toml", text).unwrap().rebased(dir);
+        toml::to_string(&layer.table).unwrap()
+    }
 
     #[test]
     fn relative_paths_move_next_to_the_file_and_others_stay() {
         let text = "[anatomy]\nkind = \"mesh\"\nfile = \"aorta.stl\"\ncenterline = \"/abs/c.csv\"\n\
                     [flow]\ntable = \"w/flow.csv\"\n[controller]\npolicy = 3\n";
         let cwd = std::env::current_dir().unwrap();
-        let out = rebase_text(text, "t.toml", Path::new("exp")).unwrap();
+        let out = rebase_text(text, Path::new("exp"));
         let v: toml::Value = toml::from_str(&out).unwrap();
         let file = cwd.join("exp").join("aorta.stl");
         assert_eq!(v["anatomy"]["file"].as_str(), file.to_str());
@@ -87,7 +69,7 @@ mod tests {
         // Not a string: left for the spec's type error.
         assert_eq!(v["controller"]["policy"].as_integer(), Some(3));
         // A file in the working directory (empty parent): the working directory's path.
-        let same = rebase_text(text, "t.toml", Path::new("")).unwrap();
+        let same = rebase_text(text, Path::new(""));
         let v: toml::Value = toml::from_str(&same).unwrap();
         assert_eq!(
             v["anatomy"]["file"].as_str(),

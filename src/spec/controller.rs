@@ -1,16 +1,20 @@
-//! The `[controller]` section of the spec.
+//! The `[controller]` section of the spec (`crate::control::build` makes the controller).
 
 use std::path::PathBuf;
-use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use crate::control::{
-    Autopilot, AutopilotParams, Controller, NoiseKind, Noisy, RandomGradients, Replay, Scripted,
-};
 use crate::error::SpecError;
-use crate::math::Vec3;
-use crate::model::Model;
+
+/// The kind of noise.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NoiseKind {
+    /// Independent N(0, σ²) per step and component.
+    Gaussian,
+    /// Ornstein–Uhlenbeck: dx = −θ x dt + σ √(2θ) dW, stationary standard deviation σ.
+    Ou,
+}
 
 /// Which controller drives the robot.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -133,91 +137,4 @@ impl ControllerSpec {
         }
         Ok(())
     }
-
-    /// The controller this spec describes, for a compiled model (an ONNX policy keeps a copy
-    /// of it; [`ControllerSpec::build_shared`] shares it instead).
-    pub fn build(&self, model: &Model) -> Result<Box<dyn Controller>, SpecError> {
-        self.build_with(model, || Arc::new(model.clone()))
-    }
-
-    /// [`ControllerSpec::build`] for a shared model: what batches and `endonav run` use, so
-    /// that an episode does not copy the mesh and the flow tables.
-    pub fn build_shared(&self, model: &Arc<Model>) -> Result<Box<dyn Controller>, SpecError> {
-        self.build_with(model, || model.clone())
-    }
-
-    fn build_with(
-        &self,
-        model: &Model,
-        shared: impl FnOnce() -> Arc<Model>,
-    ) -> Result<Box<dyn Controller>, SpecError> {
-        let params = AutopilotParams {
-            speed: self.speed,
-            lookahead: self.lookahead,
-            approach_gain: self.approach_gain,
-            time_constant: self.time_constant,
-        };
-        Ok(match self.kind {
-            ControllerKind::Scripted => Box::new(self.scripted()),
-            ControllerKind::Autopilot => Box::new(Autopilot::new(model, params)),
-            ControllerKind::Noisy => Box::new(Noisy::new(
-                Autopilot::new(model, params),
-                self.noise,
-                self.noise_std,
-                self.noise_theta,
-                model.dt(),
-            )),
-            ControllerKind::Random => {
-                Box::new(RandomGradients::new(self.random_max, self.random_hold))
-            }
-            ControllerKind::Replay => {
-                let path = self.replay.as_deref().ok_or_else(|| {
-                    SpecError::invalid("controller.replay", "(missing)", "needs a dataset.csv")
-                })?;
-                Box::new(Replay::from_csv(path)?)
-            }
-            ControllerKind::Onnx => {
-                let path = self.policy.as_deref().ok_or_else(|| {
-                    SpecError::invalid("controller.policy", "(missing)", "needs a .onnx file")
-                })?;
-                onnx_policy(path, shared)?
-            }
-        })
-    }
-
-    /// The scripted schedule as a controller.
-    pub fn scripted(&self) -> Scripted {
-        Scripted::new(
-            self.schedule
-                .iter()
-                .map(|r| (r[0], Vec3::new(r[1], r[2], r[3])))
-                .collect(),
-        )
-    }
-}
-
-#[cfg(feature = "onnx")]
-fn onnx_policy(
-    path: &std::path::Path,
-    model: impl FnOnce() -> Arc<Model>,
-) -> Result<Box<dyn Controller>, SpecError> {
-    Ok(Box::new(crate::control::OnnxPolicy::load_shared(
-        path,
-        model(),
-    )?))
-}
-
-#[cfg(not(feature = "onnx"))]
-fn onnx_policy(
-    path: &std::path::Path,
-    _model: impl FnOnce() -> Arc<Model>,
-) -> Result<Box<dyn Controller>, SpecError> {
-    Err(SpecError::invalid(
-        "controller.kind",
-        "onnx",
-        &format!(
-            "this endonav was built without the `onnx` feature; cannot run {}",
-            path.display()
-        ),
-    ))
 }

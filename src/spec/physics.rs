@@ -1,0 +1,253 @@
+//! The physics sections of the spec: robot, fluid, wall, gravity, force switches, drag,
+//! electrostatics, actuation and integrator (paper Table I and the choices of
+//! docs/physics.md).
+
+use serde::{Deserialize, Serialize};
+
+/// The spherical composite micro-robot (paper Section II-A, Table I).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RobotSpec {
+    /// Radius r \[m\] (Table I: 250e-6).
+    pub radius: f64,
+    /// Density of the magnetic material ρ_m \[kg/m³\] (Table I: 7500).
+    pub rho_magnetic: f64,
+    /// Density of the polymer matrix ρ_poly \[kg/m³\] (Table I: 1500).
+    pub rho_polymer: f64,
+    /// Ferromagnetic volume fraction τ_m \[-\] (Table I: 0.8).
+    pub tau_m: f64,
+    /// Saturation magnetization M_sat \[A/m\] (Table I: 1.23e6).
+    pub m_sat: f64,
+    /// Net charge q \[C\] (Table I: 1e-12).
+    pub charge: f64,
+    /// Young's modulus E_r \[Pa\] (Table I: 1e6).
+    pub young: f64,
+    /// Poisson ratio ν_r \[-\] (Table I: 0.45).
+    pub poisson: f64,
+}
+
+impl Default for RobotSpec {
+    fn default() -> Self {
+        Self {
+            radius: 250e-6,
+            rho_magnetic: 7500.0,
+            rho_polymer: 1500.0,
+            tau_m: 0.8,
+            m_sat: 1.23e6,
+            charge: 1e-12,
+            young: 1e6,
+            poisson: 0.45,
+        }
+    }
+}
+
+/// Blood (Table I) and its permittivity (chosen, docs/physics.md).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FluidSpec {
+    /// Density ρ_f \[kg/m³\] (Table I: 1060).
+    pub density: f64,
+    /// Dynamic viscosity η \[Pa·s\] (Table I: 0.0035).
+    pub viscosity: f64,
+    /// Relative permittivity ε of eq. 16 \[-\]. Not in the paper; 74.2 is water's static value
+    /// at 37 °C (Malmberg & Maryott 1956), plasma being ~92 % water.
+    pub relative_permittivity: f64,
+}
+
+impl Default for FluidSpec {
+    fn default() -> Self {
+        Self {
+            density: 1060.0,
+            viscosity: 0.0035,
+            relative_permittivity: 74.2,
+        }
+    }
+}
+
+/// The arterial wall as an elastic half-space with hysteretic unloading (eq. 21–25).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WallSpec {
+    /// Young's modulus E_w \[Pa\] (Table I: 0.5e6).
+    pub young: f64,
+    /// Poisson ratio ν_w \[-\] (Table I: 0.5).
+    pub poisson: f64,
+    /// Unloading exponent p of eq. 24 \[-\] (Table I: 1.5).
+    pub unload_exponent: f64,
+    /// Coefficient of restitution e \[-\], which fixes the permanent set δ_0 of eq. 24
+    /// (δ_0 = δ_m(1 − e²) for p = 3/2). Not in the paper; 0.5, see docs/physics.md.
+    pub restitution: f64,
+}
+
+impl Default for WallSpec {
+    fn default() -> Self {
+        Self {
+            young: 0.5e6,
+            poisson: 0.5,
+            unload_exponent: 1.5,
+            restitution: 0.5,
+        }
+    }
+}
+
+/// Gravity (Table I).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EnvironmentSpec {
+    /// g \[m/s²\], acting along −z (Table I: 9.81).
+    pub gravity: f64,
+}
+
+impl Default for EnvironmentSpec {
+    fn default() -> Self {
+        Self { gravity: 9.81 }
+    }
+}
+
+/// Each force law can be switched off (all on by default).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ForceSwitches {
+    /// Magnetic gradient force (eq. 15).
+    pub magnetic: bool,
+    /// Hybrid drag (eq. 9 + Section III-G).
+    pub drag: bool,
+    /// Apparent weight (eq. 11).
+    pub weight: bool,
+    /// Electrostatic image attraction (eq. 20).
+    pub electrostatic: bool,
+    /// Hertz contact with hysteretic unloading (eq. 25).
+    pub contact: bool,
+}
+
+impl Default for ForceSwitches {
+    fn default() -> Self {
+        Self {
+            magnetic: true,
+            drag: true,
+            weight: true,
+            electrostatic: true,
+            contact: true,
+        }
+    }
+}
+
+/// How the wall-effect factor of the drag is chosen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WallFactorModel {
+    /// Haberman & Sayre (1958) correction K(λ), λ = r/R of the vessel: multiplies both drag
+    /// terms (β = K^(−1/2) in eq. 9). The default.
+    HabermanSayre,
+    /// Haberman–Sayre from the local confinement λ = r/R(p), R(p) the lumen radius of the
+    /// centerline point nearest the robot (costs a centerline projection per evaluation).
+    HabermanSayreLocal,
+    /// The paper's form: the constant `drag.beta` in eq. 9 only, Stokes term uncorrected.
+    Constant,
+    /// No wall effect (β = 1).
+    None,
+}
+
+/// Drag model (eq. 9 and Section III-G).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DragSpec {
+    /// Drag coefficient C_d of the quadratic term \[-\]. Not in the paper; 0.4 is the Newton-
+    /// regime constant of the two-term correlation C_D = 24/Re + 0.4 whose 24/Re part is the
+    /// superposed Stokes term (after White, Viscous Fluid Flow), see docs/physics.md.
+    pub cd: f64,
+    /// Superpose the linear Stokes term 6πηr(v − u) (Section III-G).
+    pub stokes: bool,
+    /// Wall-effect model.
+    pub wall_factor: WallFactorModel,
+    /// β of eq. 9 \[-\] when `wall_factor = "constant"` (β < 1 raises the drag).
+    pub beta: f64,
+}
+
+impl Default for DragSpec {
+    fn default() -> Self {
+        Self {
+            cd: 0.4,
+            stokes: true,
+            wall_factor: WallFactorModel::HabermanSayre,
+            beta: 1.0,
+        }
+    }
+}
+
+/// Where the image charge sits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ImageModel {
+    /// The paper's eq. 20: charge separation h = r + δ.
+    Paper,
+    /// The textbook image of a charge at h from a plane: separation 2h (force ÷ 4).
+    Textbook,
+}
+
+/// Electrostatic image attraction (eq. 16–20).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ElectrostaticSpec {
+    /// Image-charge distance model.
+    pub image: ImageModel,
+}
+
+impl Default for ElectrostaticSpec {
+    fn default() -> Self {
+        Self {
+            image: ImageModel::Paper,
+        }
+    }
+}
+
+/// The coil system (paper Section IV).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ActuationSpec {
+    /// Each gradient component is saturated at ± this \[T/m\] (Section IV: 1 T/m).
+    pub max_gradient: f64,
+    /// The levitation toggle of Section V-B: adds the ∇B_z that cancels the apparent weight.
+    pub levitation: bool,
+}
+
+impl Default for ActuationSpec {
+    fn default() -> Self {
+        Self {
+            max_gradient: 1.0,
+            levitation: false,
+        }
+    }
+}
+
+/// Fixed-step RK4 with contact sub-stepping (docs/physics.md, "Integration").
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct IntegratorSpec {
+    /// Logged step dt \[s\] (Section V-E: 2e-4, i.e. 5 kHz).
+    pub dt: f64,
+    /// Upper bound of ω·h per sub-step in contact (ω from the contact stiffness) \[-\]; RK4 is
+    /// stable below ≈ 2.8.
+    pub stability: f64,
+    /// Largest change of indentation per sub-step, as a fraction of the expected peak
+    /// indentation \[-\], for the sub-steps of a step that starts out of contact and
+    /// approaching (the non-smooth onset of an impact).
+    pub resolution: f64,
+    /// The same bound for a step that starts in contact (loading, unloading, ringing on the
+    /// wall, where the force law is smooth away from its ends) \[-\].
+    pub contact_resolution: f64,
+    /// Most sub-steps per logged step.
+    pub max_substeps: u32,
+}
+
+impl Default for IntegratorSpec {
+    fn default() -> Self {
+        Self {
+            dt: 2e-4,
+            stability: 2.0,
+            resolution: 0.01,
+            contact_resolution: 0.05,
+            max_substeps: 2000,
+        }
+    }
+}

@@ -1,0 +1,84 @@
+//! The task sections of the spec: start, target, time limit (`[task]`) and the reward
+//! weights of eq. 26 (`[reward]`).
+
+use serde::{Deserialize, Serialize};
+
+/// A point in the spec: `[x, y, z]` \[m\], `"auto"` or `"random"`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum PointSpec {
+    /// A fixed point \[m\].
+    At([f64; 3]),
+    /// A keyword.
+    Named(PointKeyword),
+}
+
+/// Point keywords.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PointKeyword {
+    /// The anatomy's default: for a start 2 % along the inlet branch; for a target 90 % along
+    /// the longest root-to-outlet path (the paper's tube: x = 0.01 m and x = 0.45 m on the axis).
+    Auto,
+    /// A point on the centerline drawn from the episode seed (uniform in arc length, at least
+    /// `task.random_margin` from the branch ends).
+    Random,
+}
+
+/// The episode: where the robot starts, where it should go, how long it may take.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TaskSpec {
+    /// Start position of the centre \[m\]: `[x, y, z]`, `"auto"` (2 % along the inlet branch)
+    /// or `"random"` (on the centerline, from the seed).
+    pub start: PointSpec,
+    /// Start velocity \[m/s\].
+    pub start_velocity: [f64; 3],
+    /// Target point \[m\] (Section V-F: (0.45, 0, 0.0015)): `[x, y, z]`, `"auto"` (90 % along
+    /// the longest path of the centerline) or `"random"`.
+    pub target: PointSpec,
+    /// Target radius: reached when d_target < this \[m\] (eq. 26: 5e-4).
+    pub target_radius: f64,
+    /// Time limit \[s\]; the episode is truncated when it is reached.
+    pub duration: f64,
+    /// Random starts and targets keep at least this distance from branch ends \[m\].
+    pub random_margin: f64,
+}
+
+impl Default for TaskSpec {
+    fn default() -> Self {
+        Self {
+            start: PointSpec::At([0.01, 0.0, 1.5e-3]),
+            start_velocity: [0.0; 3],
+            target: PointSpec::At([0.45, 0.0, 1.5e-3]),
+            target_radius: 5e-4,
+            duration: 5.0,
+            random_margin: 5e-3,
+        }
+    }
+}
+
+/// Reward weights of eq. 26.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RewardSpec {
+    /// Weight of the progress Δd \[1/m\] (5000).
+    pub progress: f64,
+    /// Weight of the contact force ‖F_c‖ \[1/N\] (1e6).
+    pub contact: f64,
+    /// Bonus on the step the target is reached \[-\] (5000).
+    pub bonus: f64,
+    /// Weight of the robot–obstacle contact force \[1/N\] (0: the paper's reward).
+    pub obstacle_contact: f64,
+}
+
+impl Default for RewardSpec {
+    fn default() -> Self {
+        Self {
+            progress: 5000.0,
+            contact: 1e6,
+            bonus: 5000.0,
+            obstacle_contact: 0.0,
+        }
+    }
+}
