@@ -98,7 +98,7 @@ pub fn finalize(out: &Path, manifest: &Manifest) -> Result<(), BatchError> {
     write_combined_dataset(out, manifest)?;
     if manifest.batch.npz {
         let path = out.join(COMBINED_NPZ);
-        crate::export::export_npz(out, &path).map_err(|e| match e {
+        crate::export::export_npz(&manifest.done_folders(out), &path).map_err(|e| match e {
             crate::export::ExportError::Io { path, source } => BatchError::io(path, source),
             other => BatchError::invalid(path.display().to_string(), other.to_string()),
         })?;

@@ -2,7 +2,7 @@
 //! without timings, so that two runs of the same batch compare byte for byte.
 
 use std::collections::BTreeMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
@@ -240,7 +240,34 @@ pub fn read_error(dir: &Path) -> Option<String> {
     v.get("error")?.as_str().map(str::to_string)
 }
 
+/// The run folders of `input`, as `(episode id, folder)` in index order: every done episode
+/// of a batch folder (`manifest.json`), or the run folder itself (`summary.json`) as episode 0.
+pub fn episode_folders(input: &Path) -> Result<Vec<(i64, PathBuf)>, BatchError> {
+    let manifest = input.join(MANIFEST);
+    if manifest.is_file() {
+        let m = Manifest::read(&manifest)?;
+        return Ok(m.done_folders(input));
+    }
+    if input.join("summary.json").is_file() {
+        return Ok(vec![(0, input.to_path_buf())]);
+    }
+    Err(BatchError::invalid(
+        input.display().to_string(),
+        "neither a batch folder (manifest.json) nor a run folder (summary.json)",
+    ))
+}
+
 impl Manifest {
+    /// The folders of the done episodes under the batch folder `out`, `(index, folder)` in
+    /// index order.
+    pub fn done_folders(&self, out: &Path) -> Vec<(i64, PathBuf)> {
+        self.episodes
+            .iter()
+            .filter(|e| e.status == EpisodeStatus::Done)
+            .map(|e| (e.index as i64, out.join(e.dir())))
+            .collect()
+    }
+
     /// Builds the manifest of `episodes` from what is on disk under `out` (so it does not
     /// depend on the order episodes finished in, nor on how many ran at once).
     pub fn scan(

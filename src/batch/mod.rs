@@ -27,7 +27,7 @@ pub use file::{BatchFile, Entry, EntryTable, Seeds};
 pub use hash::fnv1a64;
 pub use manifest::{
     BatchHeader, Counts, EpisodeOutcome, EpisodeStatus, FORMAT, MANIFEST, Manifest, ManifestEntry,
-    RunTiming, TIMINGS, Timings, manifest_name, timings_name,
+    RunTiming, TIMINGS, Timings, episode_folders, manifest_name, timings_name,
 };
 pub use merge::merge;
 pub use plan::{Plan, PlannedEpisode};

@@ -19,7 +19,14 @@ pub struct ExportArgs {
 
 /// Writes the `.npz`.
 pub fn run(args: ExportArgs) -> anyhow::Result<()> {
-    let s = export_npz(&args.input, &args.out).map_err(|e: ExportError| -> anyhow::Error {
+    let episodes = endonav::batch::episode_folders(&args.input).map_err(|e| -> anyhow::Error {
+        if e.is_bad_input() {
+            BadInput(e.to_string()).into()
+        } else {
+            e.into()
+        }
+    })?;
+    let s = export_npz(&episodes, &args.out).map_err(|e: ExportError| -> anyhow::Error {
         if e.is_bad_input() {
             BadInput(e.to_string()).into()
         } else {

@@ -5,7 +5,6 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use crate::batch::{EpisodeStatus, MANIFEST, Manifest};
 use crate::export::npy;
 use crate::export::{ExportError, NpzWriter};
 use crate::geometry::WallCache;
@@ -45,8 +44,9 @@ struct Arrays {
     exited: Vec<bool>,
 }
 
-/// Exports a run folder (`summary.json` + `dataset.csv` + `spec.toml`) or a batch folder
-/// (`manifest.json`: every done episode, in index order) to `out` (atomically).
+/// Exports the run folders `episodes` (`(episode id, folder)`, each with `summary.json`,
+/// `dataset.csv` and `spec.toml`, in order: a run folder alone, or a batch's done episodes,
+/// `crate::batch::episode_folders`) to `out` (atomically).
 ///
 /// Transition k of an episode is (state before step k, applied gradient of step k, reward of
 /// step k, state after step k): `observations[k]` is built from row k−1 (row −1: the state
@@ -54,11 +54,10 @@ struct Arrays {
 /// observation is the true last state. `terminals` is set on the last transition of an episode
 /// that reached the target, `timeouts` on the last of one that was truncated (time limit or
 /// left the vessel); never both.
-pub fn export_npz(input: &Path, out: &Path) -> Result<ExportSummary, ExportError> {
-    let episodes = list_episodes(input)?;
+pub fn export_npz(episodes: &[(i64, PathBuf)], out: &Path) -> Result<ExportSummary, ExportError> {
     let mut a = Arrays::default();
     let mut models: HashMap<String, Arc<Model>> = HashMap::new();
-    for (id, dir) in &episodes {
+    for (id, dir) in episodes {
         add_episode(&mut a, *id, dir, &mut models)?;
     }
     let n = a.rewards.len();
@@ -89,28 +88,6 @@ pub fn export_npz(input: &Path, out: &Path) -> Result<ExportSummary, ExportError
         episodes: episodes.len(),
         transitions: n,
     })
-}
-
-/// `(episode id, folder)` of every episode to export.
-fn list_episodes(input: &Path) -> Result<Vec<(i64, PathBuf)>, ExportError> {
-    let manifest = input.join(MANIFEST);
-    if manifest.is_file() {
-        let m = Manifest::read(&manifest)
-            .map_err(|e| ExportError::invalid(&manifest, e.to_string()))?;
-        return Ok(m
-            .episodes
-            .iter()
-            .filter(|e| e.status == EpisodeStatus::Done)
-            .map(|e| (e.index as i64, input.join(e.dir())))
-            .collect());
-    }
-    if input.join("summary.json").is_file() {
-        return Ok(vec![(0, input.to_path_buf())]);
-    }
-    Err(ExportError::invalid(
-        input,
-        "neither a batch folder (manifest.json) nor a run folder (summary.json)",
-    ))
 }
 
 /// The observation of a `dataset.csv` row's state: time `t` \[s\], position `p` \[m\],

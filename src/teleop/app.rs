@@ -1,7 +1,6 @@
 //! The eframe window (feature `teleop`): the five components of Section V-B around a
 //! [`TeleopState`] and a [`Runner`].
 
-use std::collections::VecDeque;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -10,17 +9,12 @@ use eframe::egui;
 use crate::math::{Real, Vec3};
 use crate::model::Model;
 use crate::teleop::draw;
+use crate::teleop::history::History;
 use crate::teleop::scene::{OrbitCamera, anatomy_bounds, anatomy_wireframe};
-use crate::teleop::{HeldKeys, Runner, Session, Snapshot, Status, TeleopState};
-
-/// Seconds of history the time plots show \[s\].
-const PLOT_WINDOW: Real = 10.0;
+use crate::teleop::{HeldKeys, Runner, Session, Status, TeleopState};
 
 /// Height of the plot row (B, C, E) \[px\].
 const PLOTS_HEIGHT: f32 = 260.0;
-
-/// Most trajectory points kept; beyond, every other point is dropped (display only).
-const MAX_TRAJECTORY: usize = 20_000;
 
 /// How the window runs.
 #[derive(Clone, Debug, Default)]
@@ -41,36 +35,6 @@ pub struct WindowReport {
     pub status: Status,
     /// Steps recorded in the last episode.
     pub steps: u64,
-}
-
-/// The recent history the plots and the trajectory are drawn from.
-#[derive(Default)]
-pub(crate) struct History {
-    pub episode: u64,
-    pub recent: VecDeque<Snapshot>,
-    pub trajectory: Vec<Vec3>,
-    pub last: Option<Snapshot>,
-}
-
-impl History {
-    fn push(&mut self, s: Snapshot) {
-        if s.episode != self.episode {
-            *self = History {
-                episode: s.episode,
-                ..History::default()
-            };
-        }
-        self.recent.push_back(s);
-        while self.recent.front().is_some_and(|f| s.t - f.t > PLOT_WINDOW) {
-            self.recent.pop_front();
-        }
-        self.trajectory.push(s.position);
-        if self.trajectory.len() > MAX_TRAJECTORY {
-            let kept: Vec<Vec3> = self.trajectory.iter().step_by(2).copied().collect();
-            self.trajectory = kept;
-        }
-        self.last = Some(s);
-    }
 }
 
 struct TeleopApp {

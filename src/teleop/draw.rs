@@ -4,7 +4,7 @@ use eframe::egui::{self, Color32, Pos2, Stroke, Vec2};
 use egui_plot::{Bar, BarChart, Legend, Line, Plot, PlotPoints};
 
 use crate::math::{Real, Vec3};
-use crate::teleop::app::History;
+use crate::teleop::history::History;
 use crate::teleop::scene::OrbitCamera;
 use crate::teleop::{RTF_RANGE, Status, TeleopState};
 

@@ -15,6 +15,8 @@
 mod app;
 #[cfg(feature = "teleop")]
 mod draw;
+#[cfg(feature = "teleop")]
+mod history;
 mod runner;
 pub mod scene;
 mod session;
