@@ -1,5 +1,6 @@
 //! The one integration-test binary (each extra binary costs a link on a 2-core machine).
 
+mod architecture;
 mod batch;
 mod centerlines;
 mod cli;
