@@ -414,18 +414,35 @@ pub fn advance(ph: &Physics, data: &mut Data, gradient: &Vec3) -> u32 {
         data.velocity = v + (a1 + (a2 + a3) * 2.0 + a4) * w;
         // Commit the contact memory at the new state, then evaluate there (k1 of the next
         // sub-step, and the breakdown of the record after the last).
-        data.wall = ph
+        let wall = ph
             .anatomy
             .query_within(&data.position, reach, &mut data.wall_cache);
-        laws.contact
-            .commit(-data.wall.gap(radius), &mut data.contact);
+        laws.contact.commit(-wall.gap(radius), &mut data.contact);
         let u = match staged {
             Some((_, u_end)) => u_end,
             None => memo.velocity(ph.flow, &data.position, t_next),
         };
-        data.lumen_radius = lumen_radius(ph, &data.position);
-        data.forces = evaluate(laws, &sample_of(data, &u, gradient, t_next - t0));
+        let lumen = lumen_radius(ph, &data.position);
+        data.forces = evaluate(
+            laws,
+            &Sample {
+                position: &data.position,
+                velocity: &data.velocity,
+                gradient,
+                fluid_velocity: &u,
+                wall: &wall,
+                lumen_radius: lumen,
+                contact: &data.contact,
+                obstacles: &data.near_obstacles,
+                obstacle_dt: t_next - t0,
+            },
+        );
         k1 = data.forces.total;
+        if i + 1 == n {
+            // What `reevaluate` samples: the environment at the step's end.
+            data.wall = wall;
+            data.lumen_radius = lumen;
+        }
     }
     data.forces_valid = true;
     n
