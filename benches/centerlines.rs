@@ -2,8 +2,9 @@
 //! bifurcation's exact centerline and on VMTK's aorta centerline.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use endonav::geometry::centerline::{CenterlineGraph, CenterlineIndex, read_vmtk_centerline};
+use endonav::geometry::centerline::{CenterlineGraph, CenterlineIndex};
 use endonav::geometry::generate::GeneratorKind;
+use endonav::geometry::io::read_vmtk_centerline;
 use endonav::math::Vec3;
 use rand::{Rng, SeedableRng};
 use std::hint::black_box;

@@ -11,8 +11,9 @@ use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use endonav::geometry::centerline::{Branch, CenterlineGraph};
-use endonav::geometry::mesh::{RawMesh, Units, VesselMesh, load_raw_mesh};
-use endonav::geometry::{Cylinder, WallCache};
+use endonav::geometry::surface::{RawMesh, load_raw_mesh};
+use endonav::geometry::wall::VesselMesh;
+use endonav::geometry::{Cylinder, Units, Wall, WallCache};
 use endonav::math::Vec3;
 
 /// Open N-gon tube along +x, axis at (y = 0, z = r).
@@ -83,9 +84,9 @@ fn bench(c: &mut Criterion) {
         let mut g = c.benchmark_group(format!("wall_1000_steps_{name}"));
         g.bench_function("analytic", |b| {
             b.iter(|| {
-                let mut s = 0.0;
+                let (mut s, mut cache) = (0.0, WallCache::default());
                 for p in &pts {
-                    s += exact.query(black_box(p)).distance;
+                    s += exact.query(black_box(p), &mut cache).distance;
                 }
                 s
             })

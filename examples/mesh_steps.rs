@@ -70,7 +70,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "{} triangles, {} clearance balls, cells (count, min height): {:?}",
             mesh.triangle_count(),
             mesh.clearance_balls(),
-            mesh.cells().map(|c| c.coverage())
+            mesh.cell_coverage()
         );
     }
     let d = sim.data();

@@ -11,7 +11,7 @@
 use crate::data::Data;
 use crate::flow::{Flow, FlowField, SinusoidRotor};
 use crate::forces::{ContactLaw, ForceBreakdown, ForceLaws, Law, Sample, evaluate, stage_total};
-use crate::geometry::{Anatomy, WallCache};
+use crate::geometry::{Anatomy, Wall, WallCache};
 use crate::math::{Real, Vec3};
 use crate::spec::IntegratorSpec;
 

@@ -6,7 +6,7 @@ use crate::actuation::Action;
 use crate::data::Data;
 use crate::error::{SpecError, StepError};
 use crate::forces::{ContactState, ForceBreakdown, Law};
-use crate::geometry::WallCache;
+use crate::geometry::{Wall, WallCache};
 use crate::integrate;
 use crate::math::{Real, Vec3, is_finite};
 use crate::model::Model;

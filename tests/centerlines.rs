@@ -1,12 +1,12 @@
 //! Centerlines: extraction against the generators' exact centerlines and against VMTK's own
 //! centerline of a real aorta; VMTK `.vtp` reading; our format round trip.
 
-use endonav::geometry::centerline::{
-    CenterlineGraph, boundary_loops, centerline_to_json, extract_centerline, parse_centerline_json,
-    read_vmtk_centerline,
-};
+use endonav::geometry::Units;
+use endonav::geometry::centerline::{CenterlineGraph, boundary_loops, extract_centerline};
 use endonav::geometry::generate::GeneratorKind;
-use endonav::geometry::mesh::{Units, load_mesh};
+use endonav::geometry::io::{
+    centerline_to_json, load_mesh, parse_centerline_json, read_vmtk_centerline,
+};
 use std::path::Path;
 
 use crate::common::shared_mesh;
@@ -182,8 +182,7 @@ fn cli_centerline_extracts_from_a_shipped_mesh_and_refuses_a_closed_one() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let g =
-        endonav::geometry::centerline::read_centerline_json(&tmp.path().join("b.json")).unwrap();
+    let g = endonav::geometry::io::read_centerline_json(&tmp.path().join("b.json")).unwrap();
     assert_eq!(g.branches.len(), 3);
     assert_eq!(g.leaves().len(), 2);
     // The closed-mesh half needs the shared aorta (the half above has run already).
@@ -279,6 +278,71 @@ fn extraction_on_the_other_real_meshes_finds_one_branch_per_outlet() {
                     (e - nalgebra::Vector3::new(x, 0.0, 10.0)).norm() < 0.05,
                     "{f}: outlet end {e:?} mm"
                 );
+            }
+        }
+    }
+}
+
+/// The nearest-point index against its definition on the shipped bifurcation's centerline
+/// (a unit test of `geometry::centerline::nearest` until the centerline files moved to
+/// `geometry::io`, which `centerline` does not import).
+mod index {
+    use endonav::geometry::centerline::{Branch, CenterlineGraph, CenterlineIndex};
+    use endonav::geometry::io::read_centerline_json;
+    use endonav::math::Vec3;
+    use rand::{Rng, SeedableRng};
+    use std::path::Path;
+
+    /// The bounded projection equals the plain scan of every segment (the definition of the
+    /// nearest point) in every output bit, on a wavy 200-segment branch, a straight one and
+    /// the shipped bifurcation's centerline, at random points around them and on vertices.
+    #[test]
+    fn bounded_projection_equals_the_full_scan() {
+        let n = 201;
+        let wavy: Vec<Vec3> = (0..n)
+            .map(|i| {
+                let s = i as f64 * 1e-3;
+                Vec3::new(s, 2e-3 * (s * 40.0).sin(), 1e-3 * (s * 25.0).cos())
+            })
+            .collect();
+        let straight: Vec<Vec3> = (0..48)
+            .map(|i| Vec3::new(2.5e-4 * i as f64, 0.0, 0.0))
+            .collect();
+        let mut graphs = vec![
+            CenterlineGraph {
+                branches: vec![Branch::new(wavy, vec![1e-3; n])],
+            },
+            CenterlineGraph {
+                branches: vec![Branch::new(straight, vec![1.5e-3; 48])],
+            },
+        ];
+        let file = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/meshes/bifurcation.centerline.json"
+        );
+        graphs.push(read_centerline_json(Path::new(file)).unwrap());
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for g in graphs {
+            let index = CenterlineIndex::new(g);
+            for k in 0..index.branches() {
+                let r = index.radius_range(k).1;
+                let points = &index.graph().branches[k].points;
+                for t in 0..4000 {
+                    let v = points[rng.random_range(0..points.len())];
+                    let p = if t % 50 == 0 {
+                        v
+                    } else {
+                        let w = if t % 2 == 0 { 1.2 * r } else { 10.0 * r };
+                        v + Vec3::new(
+                            rng.random_range(-w..w),
+                            rng.random_range(-w..w),
+                            rng.random_range(-w..w),
+                        )
+                    };
+                    let (h, full) = (index.nearest_on(k, &p), index.nearest_on_scan(k, &p));
+                    assert_eq!(h, full, "{p:?}");
+                    assert!(index.lower_bound(k, &p) <= h.unwrap().distance());
+                }
             }
         }
     }

@@ -3,7 +3,7 @@
 
 use endonav::geometry::centerline::boundary_loops;
 use endonav::geometry::generate::{Bifurcation, Curved, CylinderParams, GeneratedVessel, Stenosis};
-use endonav::geometry::mesh::TriangleMesh;
+use endonav::geometry::surface::TriangleMesh;
 use endonav::math::{Vec3, from_parry, to_parry};
 use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::TriMesh;
@@ -144,8 +144,8 @@ fn mesh_distance_matches_the_exact_signed_distance_within_the_sagitta() {
 /// regenerate with `endonav mesh generate KIND --out meshes/KIND.stl`.
 #[test]
 fn shipped_meshes_regenerate_byte_for_byte() {
-    use endonav::geometry::centerline::centerline_to_json;
-    use endonav::geometry::generate::{GeneratorKind, write_stl};
+    use endonav::geometry::generate::GeneratorKind;
+    use endonav::geometry::io::{centerline_to_json, write_stl};
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes");
     for kind in GeneratorKind::ALL {
         let v = kind.generate_default().unwrap();
@@ -212,11 +212,9 @@ fn cli_generate_writes_the_shipped_files_and_refuses_bad_parameters() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let loaded = endonav::geometry::mesh::load_mesh(
-        &tmp.path().join("c.obj"),
-        endonav::geometry::mesh::Units::Mm,
-    )
-    .unwrap();
+    let loaded =
+        endonav::geometry::io::load_mesh(&tmp.path().join("c.obj"), endonav::geometry::Units::Mm)
+            .unwrap();
     let curved = Curved::default().generate().unwrap();
     assert_eq!(loaded.mesh.triangles.len(), curved.mesh.triangles.len());
     assert_eq!(loaded.loops.len(), 2);

@@ -3,11 +3,10 @@
 
 use std::path::Path;
 
-use endonav::geometry::mesh::{
-    MeshFormat, RawMesh, Units, VesselMesh, Winding, load_mesh, load_raw_mesh, parse_raw,
-    read_vtk_polydata,
-};
-use endonav::geometry::{Cylinder, WallCache};
+use endonav::geometry::io::{MeshFormat, load_mesh, parse_raw, read_vtk_polydata};
+use endonav::geometry::surface::{RawMesh, Winding, load_raw_mesh};
+use endonav::geometry::wall::VesselMesh;
+use endonav::geometry::{Cylinder, Units, Wall, WallCache};
 use endonav::math::Vec3;
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
@@ -256,11 +255,11 @@ fn mesh_cylinder_matches_analytic_cylinder_within_sagitta_and_facet_angle() {
         } else {
             let step = Vec3::new(rng.random(), rng.random(), rng.random()) - Vec3::repeat(0.5);
             let q = cache.point + step * 20e-6;
-            let inside = exact.radial_offset(&q) < r - sagitta && !exact.outside_ends(&q);
+            let inside = exact.radial_offset(&q) < r - sagitta && !exact.exited(&q);
             if inside { q } else { cache.point }
         };
         let got = mesh.query(&p, &mut cache);
-        let want = exact.query(&p);
+        let want = exact.query(&p, &mut WallCache::default());
         let err = want.distance - got.distance;
         assert!(
             (-1e-12..=sagitta + 1e-12).contains(&err),
@@ -287,7 +286,7 @@ fn mesh_cylinder_matches_analytic_cylinder_within_sagitta_and_facet_angle() {
 #[test]
 fn far_queries_are_flagged_and_bounded() {
     // On the axis with reach 0.5 mm (< the 1.5 mm wall distance): far, distance within
-    // far_tolerance of the exact one (module docs of vessel.rs).
+    // far_tolerance of the exact one (module docs of wall/vessel_mesh.rs).
     let mesh = tube_mesh(64, 1.5e-3, 0.05, 26);
     let mut cache = WallCache::default();
     let mut p = Vec3::new(0.01, 0.0, 1.5e-3);
@@ -562,7 +561,7 @@ proptest! {
 fn cache_answers_most_queries_without_the_bvh() {
     // RK4-like path (4 stages per 0.2 ms step) at 20 mm/s; reach 0.5 mm. Near the wall
     // (ρ = 1.2 mm) the nearest-few level must answer > 90 %, on the axis the far level
-    // > 90 %, and the BVH < 5 % (the design in vessel.rs; speed itself is in the bench).
+    // > 90 %, and the BVH < 5 % (the design in wall/vessel_mesh.rs; speed itself is in the bench).
     let mesh = tube_mesh(64, 1.5e-3, 0.2, 201);
     for (rho, level) in [(1.2e-3, 1), (0.0, 0)] {
         let mut cache = WallCache::default();
@@ -618,7 +617,7 @@ fn mesh_info_reports_the_readme_facts_as_text_and_json() {
     let Some(path) = shared("vmtk4aneurysms/aneurysm_model_healthy_vasculature.stl") else {
         return;
     };
-    let info = endonav::geometry::mesh::mesh_info(&path, Units::Mm).unwrap();
+    let info = endonav::geometry::io::mesh_info(&path, Units::Mm).unwrap();
     assert_eq!((info.triangles, info.welded_vertices), (34198, 17208));
     assert!(!info.closed);
     assert_eq!(info.loops.len(), 3);
@@ -644,7 +643,7 @@ fn mesh_info_reports_the_readme_facts_as_text_and_json() {
 
 #[test]
 fn cached_queries_equal_cold_ones_on_real_meshes() {
-    // The cache levels are exact (vessel.rs docs): on irregular real surfaces, a random walk
+    // The cache levels are exact (wall/vessel_mesh.rs docs): on irregular real surfaces, a random walk
     // from inside each inlet must get the same signed distance cached and cold.
     for row in TABLE.iter().filter(|r| !r.loops_mm.is_empty()) {
         let Some(path) = shared(row.file) else {
@@ -678,7 +677,7 @@ fn cached_queries_equal_cold_ones_on_real_meshes() {
 
 /// Compares prepared queries (cells, clearance balls, as the simulator runs them) with cold
 /// exact ones along `path`: non-far answers must equal the exact distance within 1e-9 m
-/// (the cells' certificate tolerance, `geometry::mesh::cells::TOLERANCE` × a triangle edge)
+/// (the cells' certificate tolerance, `geometry::wall::cells::TOLERANCE` × a triangle edge)
 /// and its normal; far answers must have the exact wall at least `reach` away (the balls'
 /// certificate). Returns (far answers, answers from level 1 = cell or nearest few).
 fn prepared_equals_cold(
@@ -736,12 +735,14 @@ fn prepared_queries_are_exact_in_cells_and_certified_far() {
     let Anatomy::Mesh { mesh, .. } = &anatomy else {
         panic!("not a mesh anatomy");
     };
-    let (with_cells, lowest) = mesh.cells().unwrap().coverage();
+    let (with_cells, lowest) = mesh.cell_coverage().unwrap();
     assert_eq!(with_cells, mesh.triangle_count());
     assert_eq!(lowest, reach);
     // One ball at s = 0 and one every R/4 (R = 1.5 mm) after it, the last clamped to the end
-    // (clearance.rs, BALL_SPACING): 1 + ⌈0.5 m / 0.375 mm⌉ = 1 + ⌈1333.3⌉, all on the axis.
-    let spacing = endonav::geometry::mesh::BALL_SPACING * 1.5e-3;
+    // (the quarter of the local radius documented on `VesselMesh::set_centerline`: BALL_SPACING
+    // = 0.25 in src/geometry/wall/clearance.rs): 1 + ⌈0.5 m / 0.375 mm⌉ = 1 + ⌈1333.3⌉, all on
+    // the axis.
+    let spacing: f64 = 0.25 * 1.5e-3;
     assert_eq!(mesh.clearance_balls(), 1 + (0.5 / spacing).ceil() as usize);
     // At 10 cm/s along x (RK4-like: 4 points per 0.2 ms), the offset from the axis swinging
     // between the axis and 1.25 mm (robot resting on the wall) around the floor.

@@ -3,11 +3,9 @@
 
 use crate::cli::BadInput;
 use anyhow::Context;
-use endonav::geometry::centerline::centerline_to_json;
-use endonav::geometry::generate::{
-    Bifurcation, Curved, CylinderParams, GeneratedVessel, Stenosis, write_obj, write_stl,
-};
-use endonav::geometry::mesh::Units;
+use endonav::geometry::Units;
+use endonav::geometry::generate::{Bifurcation, Curved, CylinderParams, GeneratedVessel, Stenosis};
+use endonav::geometry::io::{centerline_to_json, write_obj, write_stl};
 use std::path::{Path, PathBuf};
 
 /// Generator kinds on the command line.

@@ -5,7 +5,8 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 
-use endonav::geometry::mesh::{Units, mesh_info};
+use endonav::geometry::Units;
+use endonav::geometry::io::mesh_info;
 
 /// Report a mesh file: counts, bounding box, open loops, winding, volume, defects.
 #[derive(Debug, Clone, clap::Args)]

@@ -8,7 +8,7 @@ use std::sync::Arc;
 use crate::batch::{EpisodeStatus, MANIFEST, Manifest};
 use crate::export::npy;
 use crate::export::{ExportError, NpzWriter};
-use crate::geometry::WallCache;
+use crate::geometry::{Wall, WallCache};
 use crate::math::Vec3;
 use crate::mdp::Summary;
 use crate::model::Model;

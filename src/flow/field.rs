@@ -528,8 +528,7 @@ mod tests {
             env!("CARGO_MANIFEST_DIR"),
             "/meshes/bifurcation.centerline.json"
         );
-        let g =
-            crate::geometry::centerline::read_centerline_json(std::path::Path::new(file)).unwrap();
+        let g = crate::geometry::io::read_centerline_json(std::path::Path::new(file)).unwrap();
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
         for blend in [1.0, 0.0, 3.0] {
             let spec = FlowSpec {

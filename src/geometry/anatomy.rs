@@ -3,11 +3,11 @@
 use crate::error::SpecError;
 use std::sync::Arc;
 
-use crate::geometry::centerline::{Branch, CenterlineGraph, CenterlineIndex};
-use crate::geometry::centerline::{extract_centerline, read_centerline_json, read_vmtk_centerline};
-use crate::geometry::mesh::{LoadedMesh, VesselMesh, load_mesh};
+use crate::geometry::centerline::{Branch, CenterlineGraph, CenterlineIndex, extract_centerline};
+use crate::geometry::io::{load_mesh, read_centerline_json, read_vmtk_centerline};
 use crate::geometry::spec::{AnatomyKind, AnatomySpec};
-use crate::geometry::{Cylinder, WallCache, WallSample};
+use crate::geometry::surface::LoadedMesh;
+use crate::geometry::wall::{Cylinder, VesselMesh, Wall, WallCache, WallSample};
 use crate::math::{Real, Vec3};
 
 /// A vessel: an enum, since the kind is picked by the spec.
@@ -65,28 +65,6 @@ impl Anatomy {
         }
     }
 
-    /// Nearest wall point, distance and inward normal at `p` \[m\].
-    #[inline]
-    pub fn query(&self, p: &Vec3, cache: &mut WallCache) -> WallSample {
-        match self {
-            Anatomy::Cylinder { tube, .. } => tube.query(p),
-            Anatomy::Mesh { mesh, .. } => mesh.query(p, cache),
-        }
-    }
-
-    /// Like [`query`](Self::query), but when the wall is provably farther than `reach` \[m\]
-    /// a mesh may answer from the cache or a clearance ball, flagged [`WallSample::far`] (no
-    /// contact possible; distance and normal estimated for the electrostatic far field, see
-    /// `docs/meshes.md`). Pass e.g. twice the robot radius. The analytic cylinder is always
-    /// exact.
-    #[inline]
-    pub fn query_within(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
-        match self {
-            Anatomy::Cylinder { tube, .. } => tube.query(p),
-            Anatomy::Mesh { mesh, .. } => mesh.query_within(p, reach, cache),
-        }
-    }
-
     /// Prepares the wall queries for a robot that queries with `reach` \[m\] (twice its
     /// radius, as the integrator does): precomputes a mesh's certified face cells (exact
     /// contact queries in four dot products). Nothing to do for the analytic cylinder.
@@ -94,22 +72,6 @@ impl Anatomy {
         if let Anatomy::Mesh { mesh, .. } = self {
             mesh.prepare_contact(reach);
         }
-    }
-
-    /// Whether the point has left the domain through an inlet or outlet.
-    #[inline]
-    pub fn exited(&self, p: &Vec3) -> bool {
-        match self {
-            Anatomy::Cylinder { tube, .. } => tube.outside_ends(p),
-            Anatomy::Mesh { mesh, .. } => mesh.exited(p),
-        }
-    }
-
-    /// Whether a sphere of radius `r` \[m\] centred at `p` fits inside the lumen
-    /// (used to check start points and targets).
-    pub fn contains(&self, p: &Vec3, r: Real) -> bool {
-        let mut cache = WallCache::default();
-        !self.exited(p) && self.query(p, &mut cache).distance >= r
     }
 
     /// The centerline graph (branch 0 starts at the inlet).
@@ -163,6 +125,36 @@ impl Anatomy {
                     .first()
                     .map_or(Vec3::x(), |b| b.at(0.0).1),
             },
+        }
+    }
+}
+
+/// Static dispatch to the tube or the mesh (the hot path: inlined).
+impl Wall for Anatomy {
+    /// Nearest wall point, distance and inward normal at `p` \[m\].
+    #[inline]
+    fn query(&self, p: &Vec3, cache: &mut WallCache) -> WallSample {
+        match self {
+            Anatomy::Cylinder { tube, .. } => tube.query(p, cache),
+            Anatomy::Mesh { mesh, .. } => mesh.query(p, cache),
+        }
+    }
+
+    /// [`Wall::query_within`]: the analytic cylinder is always exact.
+    #[inline]
+    fn query_within(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
+        match self {
+            Anatomy::Cylinder { tube, .. } => tube.query(p, cache),
+            Anatomy::Mesh { mesh, .. } => mesh.query_within(p, reach, cache),
+        }
+    }
+
+    /// Whether the point has left the domain through an inlet or outlet.
+    #[inline]
+    fn exited(&self, p: &Vec3) -> bool {
+        match self {
+            Anatomy::Cylinder { tube, .. } => tube.exited(p),
+            Anatomy::Mesh { mesh, .. } => mesh.exited(p),
         }
     }
 }

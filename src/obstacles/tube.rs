@@ -1,7 +1,7 @@
 //! A tube triangle mesh around a centerline graph (N-gon rings), for anatomies without a mesh.
 
 use crate::geometry::centerline::CenterlineIndex;
-use crate::geometry::mesh::TriangleMesh;
+use crate::geometry::surface::TriangleMesh;
 use crate::math::{MIN_VAL, Real, Vec3, perpendicular};
 
 /// Rings are placed at most this many local radii apart along a branch \[-\].

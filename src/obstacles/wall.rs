@@ -9,7 +9,7 @@ use crate::geometry::Anatomy;
 use crate::geometry::centerline::{
     Branch, CenterlineGraph, CenterlineIndex, CenterlineProjection, SegmentHit,
 };
-use crate::geometry::mesh::TriangleMesh;
+use crate::geometry::surface::TriangleMesh;
 use crate::math::{MIN_VAL, Real, Vec3, perpendicular};
 use crate::obstacles::tube_mesh;
 
@@ -453,8 +453,7 @@ mod tests {
             env!("CARGO_MANIFEST_DIR"),
             "/meshes/bifurcation.centerline.json"
         );
-        let bif =
-            crate::geometry::centerline::read_centerline_json(std::path::Path::new(file)).unwrap();
+        let bif = crate::geometry::io::read_centerline_json(std::path::Path::new(file)).unwrap();
         let cases = [
             (
                 y(),

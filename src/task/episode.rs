@@ -2,7 +2,7 @@
 //! should go, when it ends, and what each step earns.
 
 use crate::error::SpecError;
-use crate::geometry::Anatomy;
+use crate::geometry::{Anatomy, Wall};
 use crate::math::{Real, Vec3};
 use crate::spec::{PointKeyword, PointSpec, RewardSpec, TaskSpec};
 use crate::task::{PointChoice, Stream, along_inlet, along_longest_path, random_point, reward};

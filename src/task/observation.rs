@@ -104,7 +104,7 @@ impl Observation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{AnatomySpec, WallCache};
+    use crate::geometry::{AnatomySpec, Wall, WallCache};
 
     #[test]
     fn derived_features_in_the_default_tube() {

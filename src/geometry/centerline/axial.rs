@@ -63,7 +63,7 @@ const GROUP_ABOVE: usize = 8;
 
 /// The chunks of one polyline and the axial coordinate of each point in its chunk.
 #[derive(Clone, Debug, PartialEq)]
-pub struct AxialChunks {
+pub(crate) struct AxialChunks {
     chunks: Vec<Chunk>,
     /// Runs of chunks with enclosing spheres (empty with at most [`GROUP_ABOVE`] chunks).
     groups: Vec<Group>,
@@ -172,6 +172,7 @@ impl AxialChunks {
     }
 
     /// Number of chunks.
+    #[cfg(test)]
     pub fn len(&self) -> usize {
         self.chunks.len()
     }

@@ -17,7 +17,7 @@
 use crate::error::MeshError;
 use crate::geometry::centerline::CenterlineGraph;
 use crate::geometry::centerline::merge::{RadiusPath, graph_from_paths};
-use crate::geometry::mesh::TriangleMesh;
+use crate::geometry::surface::TriangleMesh;
 use crate::math::{Real, Vec3, from_parry, to_parry};
 use parry3d_f64::query::PointQueryWithLocation;
 use parry3d_f64::shape::{TriMesh, TrianglePointLocation};
@@ -144,7 +144,7 @@ pub fn openings(mesh: &TriangleMesh, loops: &[Vec<u32>]) -> Result<Vec<LoopFrame
 }
 
 /// Wall distance with an inside/outside sign, from parry's projection and pseudo-normals.
-pub struct WallDistance {
+pub(crate) struct WallDistance {
     trimesh: TriMesh,
     face: Vec<Vec3>,
     vertex: Vec<Vec3>,

@@ -22,7 +22,7 @@ use crate::math::{Real, Vec3};
 
 /// One listed branch of a cell: its segments `lo..=hi` are the only candidates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct GridEntry {
+pub(crate) struct GridEntry {
     /// Branch index.
     pub branch: u32,
     /// First candidate segment.
@@ -33,7 +33,7 @@ pub struct GridEntry {
 
 /// The grid (see the module docs).
 #[derive(Clone, Debug, PartialEq)]
-pub struct SegmentGrid {
+pub(crate) struct SegmentGrid {
     /// Corner of cell (0, 0, 0) \[m\].
     origin: Vec3,
     /// 1 / cell edge \[1/m\].

@@ -157,7 +157,7 @@ impl CenterlineIndex {
     }
 
     /// [`CenterlineIndex::nearest_on`] when only the segments `lo..=hi` can be the nearest
-    /// (a [`SegmentGrid`] cell's list): the same hit, bit for bit.
+    /// (the list of a cell of the segment grid): the same hit, bit for bit.
     #[inline(always)]
     pub fn nearest_on_range(&self, b: usize, p: &Vec3, lo: usize, hi: usize) -> SegmentHit {
         let mut best = self.foot(b, lo, p);
@@ -234,7 +234,7 @@ impl CenterlineIndex {
     /// point within `pad` \[m\] of a centerline with cells of edge `cell` \[m\] (larger when
     /// more than `max_cells` would be needed); cells with more than `max_branches` listed
     /// branches get no list (see [`SegmentGrid`]).
-    pub fn grid(
+    pub(crate) fn grid(
         &self,
         reach: &[Real],
         pad: Real,
@@ -289,62 +289,6 @@ mod tests {
             for b in 0..2 {
                 assert_eq!(index.nearest_on(b, &p), index.nearest_on_scan(b, &p));
                 assert!(index.lower_bound(b, &p) <= index.nearest_on(b, &p).unwrap().distance());
-            }
-        }
-    }
-
-    /// The bounded projection equals the plain scan of every segment (the definition of the
-    /// nearest point) in every output bit, on a wavy 200-segment branch, a straight one and
-    /// the shipped bifurcation's centerline, at random points around them and on vertices.
-    #[test]
-    fn bounded_projection_equals_the_full_scan() {
-        let n = 201;
-        let wavy: Vec<Vec3> = (0..n)
-            .map(|i| {
-                let s = i as f64 * 1e-3;
-                Vec3::new(s, 2e-3 * (s * 40.0).sin(), 1e-3 * (s * 25.0).cos())
-            })
-            .collect();
-        let straight: Vec<Vec3> = (0..48)
-            .map(|i| Vec3::new(2.5e-4 * i as f64, 0.0, 0.0))
-            .collect();
-        let mut graphs = vec![
-            CenterlineGraph {
-                branches: vec![Branch::new(wavy, vec![1e-3; n])],
-            },
-            CenterlineGraph {
-                branches: vec![Branch::new(straight, vec![1.5e-3; 48])],
-            },
-        ];
-        let file = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/meshes/bifurcation.centerline.json"
-        );
-        graphs.push(
-            crate::geometry::centerline::read_centerline_json(std::path::Path::new(file)).unwrap(),
-        );
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-        for g in graphs {
-            let index = CenterlineIndex::new(g);
-            for k in 0..index.branches() {
-                let r = index.radius_range(k).1;
-                let points = &index.graph().branches[k].points;
-                for t in 0..4000 {
-                    let v = points[rng.random_range(0..points.len())];
-                    let p = if t % 50 == 0 {
-                        v
-                    } else {
-                        let w = if t % 2 == 0 { 1.2 * r } else { 10.0 * r };
-                        v + Vec3::new(
-                            rng.random_range(-w..w),
-                            rng.random_range(-w..w),
-                            rng.random_range(-w..w),
-                        )
-                    };
-                    let (h, full) = (index.nearest_on(k, &p), index.nearest_on_scan(k, &p));
-                    assert_eq!(h, full, "{p:?}");
-                    assert!(index.lower_bound(k, &p) <= h.unwrap().distance());
-                }
             }
         }
     }

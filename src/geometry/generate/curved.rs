@@ -2,7 +2,7 @@
 
 use crate::error::SpecError;
 use crate::geometry::centerline::{Branch, CenterlineGraph};
-use crate::geometry::generate::cylinder::check_resolution;
+use crate::geometry::generate::straight::check_resolution;
 use crate::geometry::generate::tube::{Ring, ring_sagitta, rings_for_budget, sweep};
 use crate::geometry::generate::{GeneratedVessel, IdealSurface};
 use crate::math::{Real, Vec3};

@@ -8,7 +8,7 @@
 //! Newton projection onto F = 0 even out the marching-tetrahedra slivers and put every vertex
 //! on the exact surface, so the only remaining error is the facet sagitta.
 
-use crate::geometry::mesh::TriangleMesh;
+use crate::geometry::surface::TriangleMesh;
 use crate::math::{Real, Vec3};
 use std::collections::HashMap;
 

@@ -1,6 +1,6 @@
 //! Sweeping a circle along a planar centerline: the ring mesh shared by the tube generators.
 
-use crate::geometry::mesh::TriangleMesh;
+use crate::geometry::surface::TriangleMesh;
 use crate::math::{Real, Vec3};
 
 /// One ring of the sweep: a centre, the unit tangent there, and the lumen radius.

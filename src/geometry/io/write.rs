@@ -1,6 +1,6 @@
 //! Writing meshes: binary STL (stl_io) and Wavefront OBJ, deterministic byte for byte.
 
-use crate::geometry::mesh::TriangleMesh;
+use crate::geometry::surface::TriangleMesh;
 use crate::math::Real;
 use std::io::Write;
 

@@ -1,4 +1,5 @@
-//! A reader for VTK XML PolyData (`.vtp`) files, generic enough for surfaces and centerlines.
+//! A reader for VTK XML PolyData (`.vtp`) files, generic enough for surfaces and centerlines
+//! (the format-independent XML and data-array decoding is [`vtk_xml`](super::vtk_xml)).
 //!
 //! Supported: `byte_order="LittleEndian"` (and big endian), `header_type` `UInt32` or
 //! `UInt64`, no compressor or `vtkZLibDataCompressor`, data arrays in `ascii`, inline `binary`
@@ -12,9 +13,10 @@ use std::path::Path;
 
 use quick_xml::events::{BytesStart, Event};
 
-use super::vtk_blocks::{FileAttrs, VtkType, decode_base64_blocks, decode_raw_blocks};
-
 use crate::error::MeshError;
+use crate::geometry::io::vtk_xml::{
+    Appended, FileAttrs, VtkType, attrs, decode_base64_blocks, decode_raw_blocks, split_appended,
+};
 use crate::math::Vec3;
 
 /// One named point-data array: `components` values per point, stored point-major.
@@ -178,62 +180,6 @@ pub fn parse_vtk_polydata(bytes: &[u8]) -> Result<PolyData, String> {
     Ok(pd)
 }
 
-/// The appended block: bytes after the `_` marker and whether they are base64.
-#[derive(Clone, Copy, Debug)]
-struct Appended<'a> {
-    data: &'a [u8],
-    base64: bool,
-}
-
-/// Splits the file at `<AppendedData`: the XML before it, and the appended payload.
-fn split_appended(bytes: &[u8]) -> Result<(&[u8], Option<Appended<'_>>), String> {
-    let Some(start) = find(bytes, b"<AppendedData") else {
-        return Ok((bytes, None));
-    };
-    let tag_end = find(&bytes[start..], b">")
-        .map(|i| start + i)
-        .ok_or("unterminated <AppendedData> tag")?;
-    let tag = String::from_utf8_lossy(&bytes[start..tag_end]);
-    let base64 = !tag.contains("\"raw\"");
-    let underscore = find(&bytes[tag_end..], b"_")
-        .map(|i| tag_end + i + 1)
-        .ok_or("<AppendedData> without the '_' marker")?;
-    // The payload ends at the closing tag for base64; raw payloads may contain any bytes, so
-    // the offsets decide, and the slice runs to the last closing tag (or the end of file).
-    let end = rfind(&bytes[underscore..], b"</AppendedData>")
-        .map(|i| underscore + i)
-        .unwrap_or(bytes.len());
-    Ok((
-        &bytes[..start],
-        Some(Appended {
-            data: &bytes[underscore..end],
-            base64,
-        }),
-    ))
-}
-
-fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
-    hay.windows(needle.len()).position(|w| w == needle)
-}
-
-fn rfind(hay: &[u8], needle: &[u8]) -> Option<usize> {
-    hay.windows(needle.len()).rposition(|w| w == needle)
-}
-
-pub(super) fn attrs(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
-    let mut out = Vec::new();
-    for a in e.attributes() {
-        let a = a.map_err(|err| format!("bad attribute: {err}"))?;
-        let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
-        let val = a
-            .unescape_value()
-            .map_err(|err| format!("bad attribute {key}: {err}"))?
-            .trim()
-            .to_string();
-        out.push((key, val));
-    }
-    Ok(out)
-}
 /// Where a `<DataArray>` belongs.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Section {

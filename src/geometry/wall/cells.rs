@@ -30,19 +30,19 @@ use crate::math::{Real, Vec3, to_parry};
 
 /// Tolerance of the certificate relative to the triangle's longest edge: files in f32
 /// (binary STL) leave "coplanar" neighbours folded by ~1e-7 of their size.
-pub const TOLERANCE: Real = 1e-6;
+pub(crate) const TOLERANCE: Real = 1e-6;
 
 /// Most triangles a cell is certified against (its height is lowered until so).
-pub const MAX_ROW: usize = 400;
+pub(crate) const MAX_ROW: usize = 400;
 
 /// Most cells a query walks through from the last one.
-pub const HOPS: usize = 4;
+pub(crate) const HOPS: usize = 4;
 
 /// No cell (index sentinel).
-pub const NO_CELL: u32 = u32::MAX;
+pub(crate) const NO_CELL: u32 = u32::MAX;
 
 /// Most bisector planes with vertex neighbours added to a cell.
-pub const MAX_EXTRA: usize = 3;
+pub(crate) const MAX_EXTRA: usize = 3;
 
 /// Most planes bounding a cell's sides.
 const MAX_PLANES: usize = 3 + MAX_EXTRA;
@@ -65,7 +65,7 @@ struct Cell {
 
 /// The certified cells of every triangle.
 #[derive(Clone, Debug, Default)]
-pub struct Cells {
+pub(crate) struct Cells {
     /// The height the cells were asked for \[m\].
     pub target: Real,
     cells: Vec<Cell>,

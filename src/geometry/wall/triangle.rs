@@ -4,7 +4,7 @@ use crate::math::{Real, Vec3};
 
 /// Where on a triangle the closest point lies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Feature {
+pub(crate) enum Feature {
     /// Inside the face.
     Face,
     /// On edge `k` (from corner `k` to corner `k + 1 mod 3`).
@@ -16,7 +16,7 @@ pub enum Feature {
 /// Closest point to `p` on triangle `(a, b, c)` and its feature (Ericson, *Real-Time
 /// Collision Detection*, §5.1.5), with degenerate triangles handled by the edge cases.
 #[inline]
-pub fn closest_point(p: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3) -> (Vec3, Feature) {
+pub(crate) fn closest_point(p: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3) -> (Vec3, Feature) {
     let ab = b - a;
     let ac = c - a;
     let ap = p - a;

@@ -1,25 +1,26 @@
-//! Loading a vessel surface: read, scale, weld, check topology, orient into the lumen.
+//! The repair pipeline from a raw triangle soup to a vessel surface: scale, weld, check
+//! topology, orient into the lumen, find the openings.
 
 use std::path::{Path, PathBuf};
 
 use crate::error::MeshError;
-use crate::geometry::mesh::load::{RawMesh, read_raw};
-use crate::geometry::mesh::opening::Opening;
-use crate::geometry::mesh::orient::{Winding, capped_signed_volume, flip_all, make_consistent};
-use crate::geometry::mesh::topology::{Topology, boundary_loops, topology};
-use crate::geometry::mesh::weld::weld;
-use crate::geometry::mesh::{TriangleMesh, Units};
+use crate::geometry::surface::mesh::{RawMesh, TriangleMesh};
+use crate::geometry::surface::opening::Opening;
+use crate::geometry::surface::orient::{Winding, capped_signed_volume, flip_all, make_consistent};
+use crate::geometry::surface::topology::{Topology, boundary_loops, topology};
+use crate::geometry::surface::units::Units;
+use crate::geometry::surface::weld::weld;
 use crate::math::{Real, Vec3};
 
 /// Vertices closer than this fraction of the bounding-box diagonal are welded (the
 /// `../shared/meshes` README's convention).
-pub const WELD_TOLERANCE: Real = 1e-6;
+pub(crate) const WELD_TOLERANCE: Real = 1e-6;
 
 /// Largest plausible bounding-box diagonal of a vessel mesh \[m\].
-pub const MAX_PLAUSIBLE_SIZE: Real = 1.0;
+pub(crate) const MAX_PLAUSIBLE_SIZE: Real = 1.0;
 
 /// Smallest plausible bounding-box diagonal of a vessel mesh \[m\] (a 10 µm capillary piece).
-pub const MIN_PLAUSIBLE_SIZE: Real = 10e-6;
+pub(crate) const MIN_PLAUSIBLE_SIZE: Real = 10e-6;
 
 /// A vessel surface as loaded: welded, consistently wound, normals into the lumen, in metres,
 /// with what was found on the way.
@@ -70,17 +71,8 @@ impl LoadedMesh {
     }
 }
 
-/// Loads a vessel mesh file (`.stl`, `.obj`, `.vtp`) in the given units.
-///
-/// Refused, with the file and the defect named: unreadable files, unknown formats, malformed
-/// content, non-finite coordinates, no triangles, several disconnected surfaces (e.g. a hollow
-/// double wall), and surfaces that enclose no volume even with their loops capped (e.g. a
-/// single triangle or a flat sheet).
-pub fn load_mesh(path: &Path, units: Units) -> Result<LoadedMesh, MeshError> {
-    load_raw_mesh(read_raw(path)?, units, path)
-}
-
-/// The validation of [`load_mesh`] on a mesh already in memory (`path` names it in errors).
+/// The repair and validation [`load_mesh`](crate::geometry::io::load_mesh) applies to a file's
+/// raw triangle soup, on a mesh already in memory (`path` names it in errors).
 pub fn load_raw_mesh(raw: RawMesh, units: Units, path: &Path) -> Result<LoadedMesh, MeshError> {
     let invalid = |defect: String| MeshError::Invalid {
         path: path.to_path_buf(),

@@ -1,11 +1,68 @@
-//! Binary payloads of VTK XML data arrays: numeric types, block headers (`UInt32` or
-//! `UInt64`), base64 text, zlib-compressed blocks.
+//! The format-independent part of VTK XML files (`.vtp` today, `.vtu` alike): tag
+//! attributes, the `<VTKFile>` attributes, the appended-data block, and the binary payloads of
+//! data arrays (numeric types, block headers `UInt32` or `UInt64`, base64 text, zlib-compressed
+//! blocks).
 
 use base64::Engine;
 use quick_xml::events::BytesStart;
 
-use super::vtk::attrs;
+/// The appended block: bytes after the `_` marker and whether they are base64.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Appended<'a> {
+    pub(super) data: &'a [u8],
+    pub(super) base64: bool,
+}
 
+/// Splits the file at `<AppendedData`: the XML before it, and the appended payload.
+pub(super) fn split_appended(bytes: &[u8]) -> Result<(&[u8], Option<Appended<'_>>), String> {
+    let Some(start) = find(bytes, b"<AppendedData") else {
+        return Ok((bytes, None));
+    };
+    let tag_end = find(&bytes[start..], b">")
+        .map(|i| start + i)
+        .ok_or("unterminated <AppendedData> tag")?;
+    let tag = String::from_utf8_lossy(&bytes[start..tag_end]);
+    let base64 = !tag.contains("\"raw\"");
+    let underscore = find(&bytes[tag_end..], b"_")
+        .map(|i| tag_end + i + 1)
+        .ok_or("<AppendedData> without the '_' marker")?;
+    // The payload ends at the closing tag for base64; raw payloads may contain any bytes, so
+    // the offsets decide, and the slice runs to the last closing tag (or the end of file).
+    let end = rfind(&bytes[underscore..], b"</AppendedData>")
+        .map(|i| underscore + i)
+        .unwrap_or(bytes.len());
+    Ok((
+        &bytes[..start],
+        Some(Appended {
+            data: &bytes[underscore..end],
+            base64,
+        }),
+    ))
+}
+
+fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
+    hay.windows(needle.len()).position(|w| w == needle)
+}
+
+fn rfind(hay: &[u8], needle: &[u8]) -> Option<usize> {
+    hay.windows(needle.len()).rposition(|w| w == needle)
+}
+
+/// The attributes of an XML start tag, values unescaped and trimmed.
+pub(super) fn attrs(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
+    let mut out = Vec::new();
+    for a in e.attributes() {
+        let a = a.map_err(|err| format!("bad attribute: {err}"))?;
+        let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
+        let val = a
+            .unescape_value()
+            .map_err(|err| format!("bad attribute {key}: {err}"))?
+            .trim()
+            .to_string();
+        out.push((key, val));
+    }
+    Ok(out)
+}
 /// File-level attributes of `<VTKFile>` (and `<AppendedData>`).
 #[derive(Clone, Debug, Default)]
 pub(super) struct FileAttrs {

@@ -1,52 +1,6 @@
-//! The result of a wall query, shared by the analytic cylinder and every mesh.
+//! The state a wall carries from one query to the next (in `Data`, never in `Model`).
 
 use crate::math::{Real, Vec3};
-
-/// The nearest vessel wall seen from a point (the robot's centre).
-///
-/// The robot's gap is `delta = distance - r` (paper eq. 17: h = r + δ): negative δ is an
-/// indentation into the wall.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct WallSample {
-    /// Distance from the point to the nearest wall point \[m\]; positive inside the lumen,
-    /// negative when the point itself is outside the wall surface.
-    pub distance: Real,
-    /// Unit normal of the wall at the nearest point, pointing into the lumen \[-\].
-    pub normal: Vec3,
-    /// The nearest wall point \[m\].
-    pub closest: Vec3,
-    /// `true` when the wall is provably farther than the reach the caller asked for
-    /// (mesh walls' [`query_within`](crate::geometry::mesh::VesselMesh::query_within)): then
-    /// there is no contact, and `distance` and `normal` are estimates for the electrostatic
-    /// far field (from a clearance ball, or first order from the last exact query; error
-    /// bounds in `docs/meshes.md`). Always `false` for exact queries.
-    pub far: bool,
-}
-
-impl Default for WallSample {
-    /// [`WallSample::far`].
-    fn default() -> Self {
-        Self::far()
-    }
-}
-
-impl WallSample {
-    /// A sample for a point with no wall in reach (`distance = +inf`, normal +z).
-    pub fn far() -> Self {
-        Self {
-            distance: Real::INFINITY,
-            normal: Vec3::z(),
-            closest: Vec3::zeros(),
-            far: true,
-        }
-    }
-
-    /// The gap δ between a sphere of radius `r` \[m\] centred at the query point and the wall \[m\].
-    #[inline]
-    pub fn gap(&self, r: Real) -> Real {
-        self.distance - r
-    }
-}
 
 /// Mutable acceleration state carried between wall queries (in `Data`, never in `Model`).
 ///
@@ -86,10 +40,10 @@ pub struct WallCache {
     /// Reused buffer (distances, triangles).
     pub scratch: Vec<(Real, u32)>,
     /// The clearance ball of the last far proof (`u32::MAX` when none; see
-    /// `geometry::mesh::clearance`).
+    /// `geometry::wall::clearance`).
     pub ball: u32,
     /// The triangle whose certified cell held the last exact query (`u32::MAX` when none; see
-    /// `geometry::mesh::cells`).
+    /// `geometry::wall::cells`).
     pub cell: u32,
     /// How many queries each level answered: far, same triangle, candidates, full BVH
     /// (diagnostics for benchmarks).

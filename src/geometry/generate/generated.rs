@@ -1,9 +1,9 @@
 //! What a generator returns: the mesh, its exact centerline, and the ideal surface it samples.
 
-use crate::geometry::Cylinder;
 use crate::geometry::centerline::CenterlineGraph;
 use crate::geometry::generate::{Bifurcation, Curved, Stenosis};
-use crate::geometry::mesh::TriangleMesh;
+use crate::geometry::surface::TriangleMesh;
+use crate::geometry::wall::{Cylinder, Wall, WallCache};
 use crate::math::{Real, Vec3};
 
 /// The ideal (smooth) vessel surface a generated mesh approximates.
@@ -28,7 +28,7 @@ impl IdealSurface {
     /// meaningful for points inside the generated segment.
     pub fn signed_distance(&self, p: &Vec3) -> Real {
         match self {
-            IdealSurface::Cylinder(c) => c.query(p).distance,
+            IdealSurface::Cylinder(c) => c.query(p, &mut WallCache::default()).distance,
             IdealSurface::Curved(c) => c.signed_distance(p),
             IdealSurface::Stenosis(s) => s.signed_distance(p),
             IdealSurface::Bifurcation(b) => b.signed_distance(p),

@@ -3,8 +3,8 @@
 
 use crate::error::MeshError;
 use crate::geometry::centerline::CenterlineGraph;
-use crate::geometry::centerline::merge::{RadiusPath, graph_from_paths};
-use crate::geometry::mesh::{PolyData, read_vtk_polydata};
+use crate::geometry::centerline::{RadiusPath, graph_from_paths};
+use crate::geometry::io::vtp::{PolyData, read_vtk_polydata};
 use crate::math::Real;
 use std::path::Path;
 

@@ -1,10 +1,11 @@
-//! Triangle meshes: loading (STL, OBJ, VTK XML PolyData), units, welding, topology,
-//! orientation, `mesh info`, and the compiled wall used by the simulation.
+//! Surface repair and inspection: the triangle-mesh types, units, welding, topology,
+//! orientation, openings, the lumen estimate, and `mesh info`.
 //!
-//! Pipeline: [`read_raw`] (format by extension) → [`load_mesh`] (scale by [`Units`], weld at
-//! [`WELD_TOLERANCE`] × bounding-box diagonal, drop collapsed triangles, topology, consistent
-//! winding, orientation, openings, warnings) → [`VesselMesh`] (parry `TriMesh` + BVH, cached
-//! signed wall queries, exits). [`mesh_info`] reports every step.
+//! Pipeline: a reader's [`RawMesh`] (file units; see [`io`](crate::geometry::io)) →
+//! [`load_raw_mesh`] (scale by [`Units`], weld at 10⁻⁶ × the bounding-box diagonal, drop
+//! collapsed triangles, topology, consistent winding, orientation, openings, warnings) →
+//! [`LoadedMesh`] → the wall ([`VesselMesh`](crate::geometry::wall::VesselMesh)). [`MeshInfo`]
+//! reports every step.
 //!
 //! Conventions:
 //! - After loading, every triangle's right-hand-rule normal points **into the lumen**. The
@@ -25,34 +26,24 @@
 //!   Warned about: implausible size (bounding-box diagonal > 1 m or < 10 µm, median lumen
 //!   diameter < 10 µm), non-manifold edges, non-orientable parts, genus > 0.
 
-mod cells;
-mod clearance;
 mod info;
-mod load;
-mod loaded;
+mod lumen;
+mod mesh;
+mod normals;
 mod opening;
 mod orient;
-mod surface;
+mod repair;
 mod topology;
-mod triangle;
 mod units;
-mod vessel;
-mod vtk;
-mod vtk_blocks;
 mod weld;
 
-pub use cells::{Cells, NO_CELL};
-pub use clearance::{BALL_SPACING, BallProof, Clearance, NO_BALL};
-pub use info::{LoopInfo, MeshInfo, mesh_info};
-pub use load::{MeshFormat, RawMesh, parse_raw, read_raw};
-pub use loaded::{LoadedMesh, WELD_TOLERANCE, load_mesh, load_raw_mesh};
+pub use info::{LoopInfo, MeshInfo};
+pub use lumen::DiameterRange;
+pub(crate) use lumen::lumen_diameter;
+pub use mesh::{RawMesh, TriangleMesh};
+pub(crate) use normals::pseudo_normals;
 pub use opening::Opening;
 pub use orient::Winding;
-pub use surface::TriangleMesh;
+pub use repair::{LoadedMesh, load_raw_mesh};
 pub use topology::Topology;
-pub use triangle::{Feature, closest_point};
 pub use units::Units;
-pub use vessel::{
-    DEFAULT_FAR_TOLERANCE, DiameterRange, EXIT_LATERAL_FACTOR, MAX_CANDIDATES, MAX_NEAR, VesselMesh,
-};
-pub use vtk::{PointArray, PolyData, parse_vtk_polydata, read_vtk_polydata};

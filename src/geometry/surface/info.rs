@@ -1,12 +1,15 @@
-//! `endonav mesh info`: the facts about a mesh file, as data (JSON) and as text.
+//! `endonav mesh info`: the facts about a loaded surface, as data (JSON) and as text.
 
 use std::fmt;
-use std::path::Path;
 
 use serde::Serialize;
 
 use crate::error::MeshError;
-use crate::geometry::mesh::{DiameterRange, Units, VesselMesh, Winding, load_mesh};
+use crate::geometry::surface::lumen::{DiameterRange, lumen_diameter};
+use crate::geometry::surface::normals::pseudo_normals;
+use crate::geometry::surface::orient::Winding;
+use crate::geometry::surface::repair::LoadedMesh;
+use crate::geometry::surface::units::Units;
 use crate::math::{Real, Vec3};
 
 /// One open boundary loop, in the file's units (as `mesh info` reports it).
@@ -77,57 +80,69 @@ pub struct MeshInfo {
     pub warnings: Vec<String>,
 }
 
-/// Loads `path` in `units` and reports it.
-pub fn mesh_info(path: &Path, units: Units) -> Result<MeshInfo, MeshError> {
-    let loaded = load_mesh(path, units)?;
-    let k = 1.0 / units.scale();
-    let arr = |v: Vec3| [v.x * k, v.y * k, v.z * k];
-    let mut loops: Vec<LoopInfo> = loaded
-        .openings
-        .iter()
-        .map(|o| LoopInfo {
-            centre: arr(o.centre),
-            normal: [o.normal.x, o.normal.y, o.normal.z],
-            diameter: o.diameter * k,
-            area_diameter: o.area_diameter * k,
-            planarity: o.planarity * k,
-            vertices: o.vertices,
-        })
-        .collect();
-    loops.sort_by(|a, b| b.diameter.total_cmp(&a.diameter));
-    let mut info = MeshInfo {
-        file: path.display().to_string(),
-        format: loaded.format.to_string(),
-        units,
-        triangles: loaded.file_triangles,
-        file_vertices: loaded.file_vertices,
-        welded_vertices: loaded.mesh.vertices.len(),
-        weld_tolerance: loaded.weld_tolerance * k,
-        bbox_min: arr(loaded.bbox.0),
-        bbox_max: arr(loaded.bbox.1),
-        diagonal: loaded.diagonal() * k,
-        edges: loaded.topology.edges,
-        closed: loops.is_empty(),
-        loops,
-        capped_volume: loaded.volume * k.powi(3),
-        winding_as_found: loaded.winding_as_found,
-        flipped_triangles: loaded.flipped_triangles,
-        non_manifold_edges: loaded.topology.non_manifold_edges,
-        degenerate_triangles: loaded.collapsed_triangles + loaded.zero_area_triangles,
-        collapsed_triangles: loaded.collapsed_triangles,
-        genus: loaded.genus,
-        lumen_diameter: None,
-        warnings: Vec::new(),
-    };
-    let vessel = VesselMesh::from_loaded(loaded)?;
-    info.lumen_diameter = vessel.lumen_diameter.map(|d| DiameterRange {
-        p5: d.p5 * k,
-        median: d.median * k,
-        p95: d.p95 * k,
-        samples: d.samples,
-    });
-    info.warnings = vessel.warnings;
-    Ok(info)
+impl MeshInfo {
+    /// Reports a loaded surface, in the units it was read in (`loaded.units`).
+    pub fn from_loaded(loaded: &LoadedMesh) -> Result<Self, MeshError> {
+        let units = loaded.units;
+        let k = 1.0 / units.scale();
+        let arr = |v: Vec3| [v.x * k, v.y * k, v.z * k];
+        let mut loops: Vec<LoopInfo> = loaded
+            .openings
+            .iter()
+            .map(|o| LoopInfo {
+                centre: arr(o.centre),
+                normal: [o.normal.x, o.normal.y, o.normal.z],
+                diameter: o.diameter * k,
+                area_diameter: o.area_diameter * k,
+                planarity: o.planarity * k,
+                vertices: o.vertices,
+            })
+            .collect();
+        loops.sort_by(|a, b| b.diameter.total_cmp(&a.diameter));
+        let mut info = MeshInfo {
+            file: loaded.path.display().to_string(),
+            format: loaded.format.to_string(),
+            units,
+            triangles: loaded.file_triangles,
+            file_vertices: loaded.file_vertices,
+            welded_vertices: loaded.mesh.vertices.len(),
+            weld_tolerance: loaded.weld_tolerance * k,
+            bbox_min: arr(loaded.bbox.0),
+            bbox_max: arr(loaded.bbox.1),
+            diagonal: loaded.diagonal() * k,
+            edges: loaded.topology.edges,
+            closed: loops.is_empty(),
+            loops,
+            capped_volume: loaded.volume * k.powi(3),
+            winding_as_found: loaded.winding_as_found,
+            flipped_triangles: loaded.flipped_triangles,
+            non_manifold_edges: loaded.topology.non_manifold_edges,
+            degenerate_triangles: loaded.collapsed_triangles + loaded.zero_area_triangles,
+            collapsed_triangles: loaded.collapsed_triangles,
+            genus: loaded.genus,
+            lumen_diameter: None,
+            warnings: Vec::new(),
+        };
+        // The lumen estimate and its warning, as the compiled wall makes them.
+        let trimesh = loaded.mesh.trimesh(&loaded.path)?;
+        let (_, _, vertex_normals) = pseudo_normals(&loaded.mesh.vertices, &loaded.mesh.triangles);
+        let mut warnings = loaded.warnings.clone();
+        let lumen = lumen_diameter(
+            &trimesh,
+            &loaded.mesh.vertices,
+            &vertex_normals,
+            loaded.bbox,
+            &mut warnings,
+        );
+        info.lumen_diameter = lumen.map(|d| DiameterRange {
+            p5: d.p5 * k,
+            median: d.median * k,
+            p95: d.p95 * k,
+            samples: d.samples,
+        });
+        info.warnings = warnings;
+        Ok(info)
+    }
 }
 
 /// `x` with 5 significant digits, in fixed notation (lengths in any of m, cm, mm stay readable).

@@ -12,9 +12,9 @@
 //! `docs/meshes.md`):
 //! 0. **cell** (once [`prepare_contact`](VesselMesh::prepare_contact) ran): `p` lies in the
 //!    certified cell of the last nearest face or of a face a few cells away
-//!    (`geometry::mesh::cells`): exact, a few dot products.
+//!    (`geometry::wall::cells`): exact, a few dot products.
 //! 1. **far**, (a) by the clearance ball of `p`'s slab along the centerline
-//!    (`geometry::mesh::clearance`, once [`set_centerline`](VesselMesh::set_centerline)
+//!    (`geometry::wall::clearance`, once [`set_centerline`](VesselMesh::set_centerline)
 //!    ran), or (b) by the exact distance at the cached point minus the distance moved
 //!    (1-Lipschitz bound) when that is still ≥ the caller's `reach` and the point moved less
 //!    than `far_tolerance × distance`: no triangle is touched; the sample is flagged `far`.
@@ -30,54 +30,42 @@
 //!
 //! Levels 0 and 2–4 are exact (level 0 within `cells::TOLERANCE` of a triangle's size).
 
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use parry3d_f64::query::{PointQuery, Ray, RayCast};
+use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::TriMesh;
-use serde::Serialize;
 
 use crate::error::MeshError;
 use crate::geometry::centerline::CenterlineGraph;
-use crate::geometry::mesh::cells::{Cells, NO_CELL};
-use crate::geometry::mesh::clearance::{BallProof, Clearance, NO_BALL};
-use crate::geometry::mesh::triangle::{Feature, closest_point};
-use crate::geometry::mesh::{LoadedMesh, Opening, Units, load_mesh};
-use crate::geometry::{WallCache, WallSample};
+use crate::geometry::io::load_mesh;
+use crate::geometry::surface::{
+    DiameterRange, LoadedMesh, Opening, TriangleMesh, Units, lumen_diameter, pseudo_normals,
+};
+use crate::geometry::wall::cache::WallCache;
+use crate::geometry::wall::cells::{Cells, NO_CELL};
+use crate::geometry::wall::clearance::{BallProof, Clearance, NO_BALL};
+use crate::geometry::wall::query::Wall;
+use crate::geometry::wall::sample::WallSample;
+use crate::geometry::wall::triangle::{Feature, closest_point};
 use crate::math::{MIN_VAL, Real, Vec3, to_parry};
 
 /// Largest candidate list kept in the cache (level 3 above); a rebuild that finds more
 /// than 4× this many boxes in reach keeps no list.
-pub const MAX_CANDIDATES: usize = 24;
+pub(crate) const MAX_CANDIDATES: usize = 24;
 
 /// Largest set of nearest triangles evaluated at level 2.
-pub const MAX_NEAR: usize = 6;
+pub(crate) const MAX_NEAR: usize = 6;
 
 /// Default relative travel allowed before a far sample is refreshed (level 1 above): the
 /// far-field distance is then within 5 % (the electrostatic 1/h² term within ~10 %, where
 /// it is already ≥ (reach/r)² times weaker than at contact). Callers that cut the far
 /// field off at `reach` may set [`VesselMesh::far_tolerance`] to infinity: far samples then
 /// cost a bound check only, refreshed when the bound reaches `reach`.
-pub const DEFAULT_FAR_TOLERANCE: Real = 0.05;
+pub(crate) const DEFAULT_FAR_TOLERANCE: Real = 0.05;
 
 /// Laterally, a point beyond an opening's plane counts as having left through it up to this
 /// multiple of the opening's largest radius.
-pub const EXIT_LATERAL_FACTOR: Real = 1.5;
-
-/// Lumen diameters estimated by inward rays from every vertex (the "shape diameter"): the
-/// ray along the vertex's inward pseudo-normal to the first wall it hits. Rays that leave
-/// through an opening are not counted. On a circular tube every ray gives the diameter.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct DiameterRange {
-    /// 5th percentile \[m\].
-    pub p5: Real,
-    /// Median \[m\].
-    pub median: Real,
-    /// 95th percentile \[m\].
-    pub p95: Real,
-    /// Rays that hit a wall.
-    pub samples: usize,
-}
+pub(crate) const EXIT_LATERAL_FACTOR: Real = 1.5;
 
 /// A vessel anatomy from a triangle mesh, ready for wall queries.
 #[derive(Clone)]
@@ -86,7 +74,9 @@ pub struct VesselMesh {
     pub path: PathBuf,
     /// Inlets and outlets (boundary loops), normals pointing out of the lumen.
     pub openings: Vec<Opening>,
-    /// Relative travel before a far sample is refreshed (default [`DEFAULT_FAR_TOLERANCE`]).
+    /// Relative travel before a far sample is refreshed (default 0.05: the far-field distance
+    /// is then within 5 %; callers that cut the far field off at their reach may set it to
+    /// infinity, and far samples then cost a bound check only).
     pub far_tolerance: Real,
     /// Lumen diameter estimate, `None` when no ray hit a wall.
     pub lumen_diameter: Option<DiameterRange>,
@@ -137,14 +127,14 @@ impl VesselMesh {
             mut warnings,
             ..
         } = loaded;
-        let vertices = mesh.vertices;
-        let triangles = mesh.triangles;
-        let trimesh = TriMesh::new(vertices.iter().map(to_parry).collect(), triangles.clone())
-            .map_err(|e| MeshError::Invalid {
-                path: path.clone(),
-                defect: format!("cannot build the wall mesh: {e:?}"),
-            })?;
+        let trimesh = mesh.trimesh(&path)?;
+        let TriangleMesh {
+            vertices,
+            triangles,
+        } = mesh;
         let (face_normals, edge_normals, vertex_normals) = pseudo_normals(&vertices, &triangles);
+        let lumen_diameter =
+            lumen_diameter(&trimesh, &vertices, &vertex_normals, bbox, &mut warnings);
         let planes = face_normals
             .iter()
             .zip(&triangles)
@@ -167,13 +157,13 @@ impl VesselMesh {
                 [e(0), e(1), e(2)]
             })
             .collect();
-        let mut vm = VesselMesh {
+        Ok(VesselMesh {
             path,
             openings,
             far_tolerance: DEFAULT_FAR_TOLERANCE,
-            lumen_diameter: None,
+            lumen_diameter,
             bbox,
-            warnings: Vec::new(),
+            warnings,
             trimesh,
             clearance: Clearance::default(),
             cells: None,
@@ -184,23 +174,11 @@ impl VesselMesh {
             edge_planes,
             edge_normals,
             vertex_normals,
-        };
-        vm.lumen_diameter = vm.shape_diameters();
-        if let Some(d) = vm.lumen_diameter
-            && d.median < 10e-6
-        {
-            warnings.push(format!(
-                "median lumen diameter {:.3e} m is implausible for a vessel (< 10 µm): are \
-                 the units right?",
-                d.median
-            ));
-        }
-        vm.warnings = warnings;
-        Ok(vm)
+        })
     }
 
     /// Certifies clearance balls along `centerline` (the far level of the queries; see
-    /// `geometry::mesh::clearance`). Costs one exact query per ball (spacing a quarter of
+    /// `geometry::wall::clearance`). Costs one exact query per ball (spacing a quarter of
     /// the local radius). Without it, far queries rely on the last exact distance alone.
     pub fn set_centerline(&mut self, centerline: &CenterlineGraph) {
         let mut cache = WallCache::default();
@@ -213,7 +191,7 @@ impl VesselMesh {
     }
 
     /// Precomputes the certified face cells up to height `reach` \[m\] (level 0 of the
-    /// queries; see `geometry::mesh::cells`): pass the reach the simulation queries with
+    /// queries; see `geometry::wall::cells`): pass the reach the simulation queries with
     /// (twice the robot radius). Costs about one BVH box query per triangle.
     pub fn prepare_contact(&mut self, reach: Real) {
         if self.cells.as_ref().is_some_and(|c| c.target == reach) || reach.is_nan() || reach <= 0.0
@@ -231,9 +209,11 @@ impl VesselMesh {
         self.cells = Some(cells);
     }
 
-    /// The certified face cells, once [`prepare_contact`](Self::prepare_contact) built them.
-    pub fn cells(&self) -> Option<&Cells> {
-        self.cells.as_ref()
+    /// Diagnostics of the certified face cells, once [`prepare_contact`](Self::prepare_contact)
+    /// built them: how many triangles have a cell, and the smallest certified height among
+    /// them \[m\] (the reach it was prepared for when every cell reaches it).
+    pub fn cell_coverage(&self) -> Option<(usize, Real)> {
+        self.cells.as_ref().map(Cells::coverage)
     }
 
     /// Number of clearance balls (0 until [`set_centerline`](Self::set_centerline)).
@@ -249,72 +229,6 @@ impl VesselMesh {
     /// The wall vertices \[m\] and triangles (normals into the lumen).
     pub fn surface(&self) -> (&[Vec3], &[[u32; 3]]) {
         (&self.vertices, &self.triangles)
-    }
-
-    /// Exact nearest wall point, signed distance and inward normal at `p` \[m\].
-    #[inline]
-    pub fn query(&self, p: &Vec3, cache: &mut WallCache) -> WallSample {
-        self.query_within(p, Real::INFINITY, cache)
-    }
-
-    /// Like [`query`](Self::query), but when the wall is provably farther than `reach` \[m\]
-    /// the answer may come from the cache alone, flagged [`WallSample::far`] (see the module
-    /// docs). Callers pass the largest distance at which they need the exact wall, e.g. the
-    /// robot radius plus the electrostatic cutoff.
-    #[inline]
-    pub fn query_within(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
-        if !crate::math::is_finite(p) {
-            return WallSample {
-                distance: Real::NAN,
-                normal: Vec3::z(),
-                closest: *p,
-                far: false,
-            };
-        }
-        // Level 0: the certified cell of the last nearest face (or its neighbour).
-        if let Some(cells) = &self.cells
-            && cache.cell != NO_CELL
-        {
-            if let Some((t, h)) = cells.locate(cache.cell, p) {
-                cache.cell = t;
-                cache.levels[1] += 1;
-                let n = cells.normal(t);
-                return WallSample {
-                    distance: h,
-                    normal: n,
-                    closest: p - n * h,
-                    far: false,
-                };
-            }
-            cache.cell = NO_CELL;
-        }
-        // Level 1a: far by a clearance ball, walked along the centerline from the last one.
-        if cache.ball != NO_BALL {
-            match self.clearance.walk(cache.ball, p) {
-                Some(b) => {
-                    cache.ball = b;
-                    if let Some((estimate, normal)) = self.clearance.far(b, p, reach) {
-                        cache.levels[0] += 1;
-                        let normal = normal.unwrap_or(cache.normal);
-                        return WallSample {
-                            distance: estimate,
-                            normal,
-                            closest: p - normal * estimate,
-                            far: true,
-                        };
-                    }
-                }
-                None => cache.ball = NO_BALL,
-            }
-        }
-        let s = self.levels_1_to_4(p, reach, cache);
-        if let Some(cells) = &self.cells
-            && !s.far
-            && cells.height_in(cache.triangle, p).is_some()
-        {
-            cache.cell = cache.triangle;
-        }
-        s
     }
 
     /// Levels 1–4 (module docs).
@@ -597,21 +511,6 @@ impl VesselMesh {
         }
     }
 
-    /// Whether `p` has left the lumen through an opening: beyond its plane (outward) and
-    /// within [`EXIT_LATERAL_FACTOR`] × its largest radius of its axis.
-    pub fn exited(&self, p: &Vec3) -> bool {
-        self.openings
-            .iter()
-            .any(|o| o.beyond(p) > 0.0 && o.lateral(p) <= EXIT_LATERAL_FACTOR * o.max_radius)
-    }
-
-    /// Whether a sphere of radius `r` \[m\] at `p` lies inside the lumen (not beyond an
-    /// opening, and at least `r` from the wall on its inner side).
-    pub fn contains(&self, p: &Vec3, r: Real) -> bool {
-        let mut cache = WallCache::default();
-        !self.exited(p) && self.query(p, &mut cache).distance >= r
-    }
-
     /// The opening with the largest diameter (the default inlet), if any.
     pub fn largest_opening(&self) -> Option<usize> {
         (0..self.openings.len()).max_by(|&a, &b| {
@@ -620,33 +519,81 @@ impl VesselMesh {
                 .total_cmp(&self.openings[b].diameter)
         })
     }
+}
 
-    /// Lumen diameters from inward rays at every vertex (see [`DiameterRange`]).
-    fn shape_diameters(&self) -> Option<DiameterRange> {
-        let diag = (self.bbox.1 - self.bbox.0).norm();
-        let eps = 1e-6 * diag;
-        let mut d: Vec<Real> = self
-            .vertices
-            .iter()
-            .zip(&self.vertex_normals)
-            .filter_map(|(v, n)| {
-                let n = n.try_normalize(MIN_VAL)?;
-                let ray = Ray::new(to_parry(&(v + n * eps)), to_parry(&n));
-                let t = self.trimesh.cast_local_ray(&ray, 2.0 * diag, false)?;
-                Some(t + eps)
-            })
-            .collect();
-        if d.is_empty() {
-            return None;
+impl Wall for VesselMesh {
+    /// Exact nearest wall point, signed distance and inward normal at `p` \[m\].
+    #[inline]
+    fn query(&self, p: &Vec3, cache: &mut WallCache) -> WallSample {
+        self.query_within(p, Real::INFINITY, cache)
+    }
+
+    /// Like [`query`](Self::query), but when the wall is provably farther than `reach` \[m\]
+    /// the answer may come from the cache alone, flagged [`WallSample::far`] (see the module
+    /// docs). Callers pass the largest distance at which they need the exact wall, e.g. the
+    /// robot radius plus the electrostatic cutoff.
+    #[inline]
+    fn query_within(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
+        if !crate::math::is_finite(p) {
+            return WallSample {
+                distance: Real::NAN,
+                normal: Vec3::z(),
+                closest: *p,
+                far: false,
+            };
         }
-        d.sort_by(|a, b| a.total_cmp(b));
-        let pick = |q: Real| d[((d.len() - 1) as Real * q).round() as usize];
-        Some(DiameterRange {
-            p5: pick(0.05),
-            median: pick(0.5),
-            p95: pick(0.95),
-            samples: d.len(),
-        })
+        // Level 0: the certified cell of the last nearest face (or its neighbour).
+        if let Some(cells) = &self.cells
+            && cache.cell != NO_CELL
+        {
+            if let Some((t, h)) = cells.locate(cache.cell, p) {
+                cache.cell = t;
+                cache.levels[1] += 1;
+                let n = cells.normal(t);
+                return WallSample {
+                    distance: h,
+                    normal: n,
+                    closest: p - n * h,
+                    far: false,
+                };
+            }
+            cache.cell = NO_CELL;
+        }
+        // Level 1a: far by a clearance ball, walked along the centerline from the last one.
+        if cache.ball != NO_BALL {
+            match self.clearance.walk(cache.ball, p) {
+                Some(b) => {
+                    cache.ball = b;
+                    if let Some((estimate, normal)) = self.clearance.far(b, p, reach) {
+                        cache.levels[0] += 1;
+                        let normal = normal.unwrap_or(cache.normal);
+                        return WallSample {
+                            distance: estimate,
+                            normal,
+                            closest: p - normal * estimate,
+                            far: true,
+                        };
+                    }
+                }
+                None => cache.ball = NO_BALL,
+            }
+        }
+        let s = self.levels_1_to_4(p, reach, cache);
+        if let Some(cells) = &self.cells
+            && !s.far
+            && cells.height_in(cache.triangle, p).is_some()
+        {
+            cache.cell = cache.triangle;
+        }
+        s
+    }
+
+    /// Whether `p` has left the lumen through an opening: beyond its plane (outward) and
+    /// within 1.5 × its largest radius of its axis (`EXIT_LATERAL_FACTOR`).
+    fn exited(&self, p: &Vec3) -> bool {
+        self.openings
+            .iter()
+            .any(|o| o.beyond(p) > 0.0 && o.lateral(p) <= EXIT_LATERAL_FACTOR * o.max_radius)
     }
 }
 
@@ -660,53 +607,4 @@ fn ball_sample(p: &Vec3, b: &BallProof, cache: &WallCache) -> WallSample {
         closest: p - normal * b.estimate,
         far: true,
     }
-}
-
-/// Inward face normals, per-triangle edge pseudo-normals (sum of the adjacent faces'
-/// normals) and angle-weighted vertex pseudo-normals.
-type Normals = (Vec<Vec3>, Vec<[Vec3; 3]>, Vec<Vec3>);
-
-fn pseudo_normals(vertices: &[Vec3], triangles: &[[u32; 3]]) -> Normals {
-    let face: Vec<Vec3> = triangles
-        .iter()
-        .map(|t| {
-            let (a, b, c) = (
-                vertices[t[0] as usize],
-                vertices[t[1] as usize],
-                vertices[t[2] as usize],
-            );
-            (b - a)
-                .cross(&(c - a))
-                .try_normalize(0.0)
-                .unwrap_or_else(Vec3::zeros)
-        })
-        .collect();
-    let mut edge_sum: HashMap<(u32, u32), Vec3> = HashMap::with_capacity(triangles.len() * 2);
-    let mut vertex = vec![Vec3::zeros(); vertices.len()];
-    for (i, t) in triangles.iter().enumerate() {
-        for k in 0..3 {
-            let (a, b) = (t[k], t[(k + 1) % 3]);
-            let key = if a < b { (a, b) } else { (b, a) };
-            *edge_sum.entry(key).or_insert_with(Vec3::zeros) += face[i];
-            // Angle at corner k.
-            let p = vertices[t[k] as usize];
-            let u = vertices[t[(k + 1) % 3] as usize] - p;
-            let w = vertices[t[(k + 2) % 3] as usize] - p;
-            let angle = u.angle(&w);
-            if angle.is_finite() {
-                vertex[t[k] as usize] += face[i] * angle;
-            }
-        }
-    }
-    let edges = triangles
-        .iter()
-        .map(|t| {
-            let e = |k: usize| {
-                let (a, b) = (t[k], t[(k + 1) % 3]);
-                edge_sum[&if a < b { (a, b) } else { (b, a) }]
-            };
-            [e(0), e(1), e(2)]
-        })
-        .collect();
-    (face, edges, vertex)
 }

@@ -25,10 +25,10 @@ use crate::geometry::centerline::CenterlineGraph;
 use crate::math::{MIN_VAL, Real, Vec3, to_parry};
 
 /// Ball spacing along a branch as a fraction of the local centerline radius.
-pub const BALL_SPACING: Real = 0.25;
+pub(crate) const BALL_SPACING: Real = 0.25;
 
 /// No ball (a `u32` index sentinel).
-pub const NO_BALL: u32 = u32::MAX;
+pub(crate) const NO_BALL: u32 = u32::MAX;
 
 /// One certified ball.
 #[derive(Clone, Copy, Debug)]
@@ -47,7 +47,7 @@ struct Ball {
 
 /// The clearance balls of a mesh (empty when the mesh has no centerline).
 #[derive(Clone, Default)]
-pub struct Clearance {
+pub(crate) struct Clearance {
     balls: Vec<Ball>,
     /// BVH over the balls' bounding boxes (for lookups from scratch).
     bvh: Option<Bvh>,
@@ -55,7 +55,7 @@ pub struct Clearance {
 
 /// What a ball proves at a point.
 #[derive(Clone, Copy, Debug)]
-pub struct BallProof {
+pub(crate) struct BallProof {
     /// The ball used.
     pub ball: u32,
     /// The certified lower bound on the wall distance \[m\].
@@ -137,11 +137,6 @@ impl Clearance {
     /// Number of balls.
     pub fn len(&self) -> usize {
         self.balls.len()
-    }
-
-    /// Whether there are no balls.
-    pub fn is_empty(&self) -> bool {
-        self.balls.is_empty()
     }
 
     /// Walks from ball `start` along its branch to the ball whose slab holds `p`; `None` when

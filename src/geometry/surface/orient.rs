@@ -8,7 +8,7 @@
 
 use serde::Serialize;
 
-use crate::geometry::mesh::topology::Topology;
+use crate::geometry::surface::topology::Topology;
 use crate::math::{Real, Vec3};
 
 /// How the file's triangles were wound, before endonav re-oriented them.
@@ -148,7 +148,7 @@ pub fn flip_all(tris: &mut [[u32; 3]]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::mesh::topology::{boundary_loops, topology};
+    use crate::geometry::surface::topology::{boundary_loops, topology};
 
     /// A unit cube's 12 triangles with outward normals.
     fn cube() -> (Vec<Vec3>, Vec<[u32; 3]>) {

@@ -1,10 +1,10 @@
 //! The paper's straight vessel as a mesh, in the core's frame (matches [`Cylinder::paper`]).
 
 use crate::error::SpecError;
-use crate::geometry::Cylinder;
 use crate::geometry::centerline::{Branch, CenterlineGraph};
 use crate::geometry::generate::tube::{Ring, ring_sagitta, rings_for_budget, sweep};
 use crate::geometry::generate::{GeneratedVessel, IdealSurface};
+use crate::geometry::wall::Cylinder;
 use crate::math::{Real, Vec3};
 
 /// Parameters of the straight tube.

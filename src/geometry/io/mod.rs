@@ -1,0 +1,26 @@
+//! File formats: mesh readers (STL, OBJ, VTK XML PolyData) and writers (binary STL, OBJ),
+//! centerline files (our JSON format, VMTK `.vtp` centerlines), and the load entry points.
+//!
+//! Pipeline: [`read_raw`] (format by extension, file units) → [`load_mesh`] (the surface
+//! repair, [`load_raw_mesh`](crate::geometry::surface::load_raw_mesh)) →
+//! [`VesselMesh`](crate::geometry::wall::VesselMesh) (the wall queries). [`mesh_info`] reports
+//! every step ([`MeshInfo`](crate::geometry::surface::MeshInfo)).
+
+mod centerline_json;
+mod load;
+mod obj;
+mod read;
+mod stl;
+mod vmtk;
+mod vtk_xml;
+mod vtp;
+mod write;
+
+pub use centerline_json::{
+    FORMAT_TAG, centerline_to_json, parse_centerline_json, read_centerline_json, unit_scale,
+};
+pub use load::{load_mesh, mesh_info};
+pub use read::{MeshFormat, parse_raw, read_raw};
+pub use vmtk::{VMTK_RADIUS_ARRAY, read_vmtk_centerline, vmtk_graph, vmtk_polylines};
+pub use vtp::{PointArray, PolyData, parse_vtk_polydata, read_vtk_polydata};
+pub use write::{write_obj, write_stl};
