@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use crate::export::npy;
 use crate::export::{ExportError, NpzWriter};
-use crate::geometry::WallCache;
+use crate::geometry::{Wall, WallCache};
 use crate::math::Vec3;
 use crate::model::Model;
 use crate::run::Summary;
