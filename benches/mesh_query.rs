@@ -13,8 +13,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use endonav::geometry::centerline::{Branch, CenterlineGraph};
 use endonav::geometry::surface::{RawMesh, load_raw_mesh};
 use endonav::geometry::wall::VesselMesh;
-use endonav::geometry::{Cylinder, Units, Wall, WallCache};
+use endonav::geometry::{Cylinder, Wall, WallCache};
 use endonav::math::Vec3;
+use endonav::spec::Units;
 
 /// Open N-gon tube along +x, axis at (y = 0, z = r).
 fn tube(n: usize, r: f64, length: f64, rings: usize) -> RawMesh {

@@ -1,12 +1,12 @@
 //! Centerlines: extraction against the generators' exact centerlines and against VMTK's own
 //! centerline of a real aorta; VMTK `.vtp` reading; our format round trip.
 
-use endonav::geometry::Units;
 use endonav::geometry::centerline::{CenterlineGraph, boundary_loops, extract_centerline};
 use endonav::geometry::generate::GeneratorKind;
 use endonav::geometry::io::{
     centerline_to_json, load_mesh, parse_centerline_json, read_vmtk_centerline,
 };
+use endonav::spec::Units;
 use std::path::Path;
 
 use crate::common::shared_mesh;

@@ -213,7 +213,7 @@ fn cli_generate_writes_the_shipped_files_and_refuses_bad_parameters() {
         String::from_utf8_lossy(&out.stderr)
     );
     let loaded =
-        endonav::geometry::io::load_mesh(&tmp.path().join("c.obj"), endonav::geometry::Units::Mm)
+        endonav::geometry::io::load_mesh(&tmp.path().join("c.obj"), endonav::spec::Units::Mm)
             .unwrap();
     let curved = Curved::default().generate().unwrap();
     assert_eq!(loaded.mesh.triangles.len(), curved.mesh.triangles.len());

@@ -6,8 +6,9 @@ use std::path::Path;
 use endonav::geometry::io::{MeshFormat, load_mesh, parse_raw, read_vtk_polydata};
 use endonav::geometry::surface::{RawMesh, Winding, load_raw_mesh};
 use endonav::geometry::wall::VesselMesh;
-use endonav::geometry::{Cylinder, Units, Wall, WallCache};
+use endonav::geometry::{Cylinder, Wall, WallCache};
 use endonav::math::Vec3;
+use endonav::spec::Units;
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 
@@ -577,7 +578,8 @@ fn cache_answers_most_queries_without_the_bvh() {
 
 #[test]
 fn mesh_anatomy_from_spec_detects_inside_outside_and_exits() {
-    use endonav::geometry::{Anatomy, AnatomySpec};
+    use endonav::geometry::Anatomy;
+    use endonav::spec::AnatomySpec;
     let Some(anatomy) = aorta_anatomy() else {
         return;
     };
@@ -726,7 +728,8 @@ fn prepared_queries_are_exact_in_cells_and_certified_far() {
     // The shipped cylinder as the simulator compiles it, prepared for r = 250 µm (reach
     // 0.5 mm): every triangle gets a cell 0.5 mm high (the cells are certified at that height
     // on a convex tube), and the centerline one ball per R/4.
-    use endonav::geometry::{Anatomy, AnatomySpec};
+    use endonav::geometry::Anatomy;
+    use endonav::spec::AnatomySpec;
     let file = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/cylinder.stl");
     let spec: AnatomySpec = toml::from_str(&format!("kind = \"mesh\"\nfile = {file:?}\n")).unwrap();
     let mut anatomy = Anatomy::compile(&spec).unwrap();
@@ -803,7 +806,8 @@ fn prepared_queries_are_exact_on_a_real_mesh() {
 /// The real aorta (`vmtk-test-data/aorta-surface-open-ends.stl`, mm) as a mesh anatomy from a
 /// spec, or `None` when ../shared/meshes lacks it (see `common::shared`: a failure under CI).
 fn aorta_anatomy() -> Option<endonav::geometry::Anatomy> {
-    use endonav::geometry::{Anatomy, AnatomySpec};
+    use endonav::geometry::Anatomy;
+    use endonav::spec::AnatomySpec;
     let path = shared("vmtk-test-data/aorta-surface-open-ends.stl")?;
     let spec: AnatomySpec = toml::from_str(&format!(
         "kind = \"mesh\"\nfile = {:?}\nunits = \"mm\"\n",

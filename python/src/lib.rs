@@ -10,9 +10,9 @@
 
 use std::sync::Arc;
 
-use endonav::task::{OBS_DIM, OBSERVATION_NAMES, Scenario};
 use endonav::math::Vec3;
 use endonav::spec::Layer;
+use endonav::task::{OBS_DIM, OBSERVATION_NAMES, Scenario};
 use endonav::{Model, Simulation, Spec};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -46,7 +46,9 @@ fn spec_error(e: endonav::error::SpecError) -> PyErr {
 fn layer(kind: &str, origin: &str, value: &Bound<'_, PyAny>) -> PyResult<Layer> {
     match kind {
         "toml" => Layer::toml(origin, &value.extract::<String>()?).map_err(spec_error),
-        "file" => Layer::file(std::path::Path::new(&value.extract::<String>()?)).map_err(spec_error),
+        "file" => {
+            Layer::file(std::path::Path::new(&value.extract::<String>()?)).map_err(spec_error)
+        }
         "dict" => {
             let v: toml::Value = pythonize::depythonize(value)
                 .map_err(|e| PyValueError::new_err(format!("{origin}: {e}")))?;
@@ -223,11 +225,7 @@ struct VecSim {
 impl VecSim {
     #[new]
     #[pyo3(signature = (num_envs, scenario=None, layers=Vec::new()))]
-    fn new(
-        num_envs: usize,
-        scenario: Option<&str>,
-        layers: Vec<PyLayer<'_>>,
-    ) -> PyResult<Self> {
+    fn new(num_envs: usize, scenario: Option<&str>, layers: Vec<PyLayer<'_>>) -> PyResult<Self> {
         if num_envs == 0 {
             return Err(PyValueError::new_err("num_envs must be at least 1"));
         }
@@ -388,8 +386,11 @@ fn export_npz(
     out: std::path::PathBuf,
 ) -> PyResult<(usize, usize)> {
     let s = py
-        .detach(|| endonav::export::export_npz(&input, &out))
-        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        .detach(|| {
+            let episodes = endonav::batch::episode_folders(&input).map_err(|e| e.to_string())?;
+            endonav::export::export_npz(&episodes, &out).map_err(|e| e.to_string())
+        })
+        .map_err(PyValueError::new_err)?;
     Ok((s.episodes, s.transitions))
 }
 

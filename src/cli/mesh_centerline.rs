@@ -4,9 +4,9 @@
 use crate::cli::BadInput;
 use crate::cli::mesh_generate::write_atomic;
 use anyhow::Context;
-use endonav::geometry::Units;
 use endonav::geometry::centerline::extract_centerline;
 use endonav::geometry::io::{centerline_to_json, load_mesh};
+use endonav::spec::Units;
 use std::path::PathBuf;
 
 /// Arguments of `endonav mesh centerline`.

@@ -3,9 +3,9 @@
 
 use crate::cli::BadInput;
 use anyhow::Context;
-use endonav::geometry::Units;
 use endonav::geometry::generate::{Bifurcation, Curved, CylinderParams, GeneratedVessel, Stenosis};
 use endonav::geometry::io::{centerline_to_json, write_obj, write_stl};
+use endonav::spec::Units;
 use std::path::{Path, PathBuf};
 
 /// Generator kinds on the command line.

@@ -5,8 +5,8 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 
-use endonav::geometry::Units;
 use endonav::geometry::io::mesh_info;
+use endonav::spec::Units;
 
 /// Report a mesh file: counts, bounding box, open loops, winding, volume, defects.
 #[derive(Debug, Clone, clap::Args)]

@@ -5,10 +5,10 @@ use std::sync::Arc;
 
 use crate::geometry::centerline::{Branch, CenterlineGraph, CenterlineIndex, extract_centerline};
 use crate::geometry::io::{load_mesh, read_centerline_json, read_vmtk_centerline};
-use crate::geometry::spec::{AnatomyKind, AnatomySpec};
 use crate::geometry::surface::LoadedMesh;
 use crate::geometry::wall::{Cylinder, VesselMesh, Wall, WallCache, WallSample};
 use crate::math::{Real, Vec3};
+use crate::spec::{AnatomyKind, AnatomySpec};
 
 /// A vessel: an enum, since the kind is picked by the spec.
 #[derive(Clone, Debug)]

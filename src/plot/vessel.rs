@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::error::MeshError;
-use crate::geometry::AnatomySpec;
+use crate::spec::AnatomySpec;
 
 use super::PlotError;
 

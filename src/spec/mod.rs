@@ -11,9 +11,10 @@
 //!   [`ForceSwitches`], [`DragSpec`], [`ElectrostaticSpec`], [`ActuationSpec`],
 //!   [`IntegratorSpec`];
 //! - the task: [`TaskSpec`], [`RewardSpec`], [`PointSpec`];
-//! - [`AnatomySpec`], [`FlowSpec`], [`ControllerSpec`], [`ObstacleSpec`];
+//! - [`AnatomySpec`] (with mesh [`Units`]), [`FlowSpec`], [`ControllerSpec`], [`ObstacleSpec`];
 //! - [`Layer`] and [`Spec::resolve`]; [`rebase_paths`] for file paths in spec files.
 
+mod anatomy;
 mod check;
 mod controller;
 mod document;
@@ -23,8 +24,9 @@ mod obstacles;
 mod paths;
 mod physics;
 mod task;
+mod units;
 
-pub use crate::geometry::AnatomySpec;
+pub use anatomy::{AnatomyKind, AnatomySpec};
 pub use controller::{ControllerKind, ControllerSpec, NoiseKind};
 pub use document::Spec;
 pub use flow::{FlowSpec, ProfileKind, Split, SplitRule, TableQuantity, WaveformKind};
@@ -36,3 +38,4 @@ pub use physics::{
     ImageModel, IntegratorSpec, RobotSpec, WallFactorModel, WallSpec,
 };
 pub use task::{PointKeyword, PointSpec, RewardSpec, TaskSpec};
+pub use units::Units;

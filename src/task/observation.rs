@@ -104,7 +104,8 @@ impl Observation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{AnatomySpec, Wall, WallCache};
+    use crate::geometry::{Wall, WallCache};
+    use crate::spec::AnatomySpec;
 
     #[test]
     fn derived_features_in_the_default_tube() {

@@ -6,7 +6,8 @@ use std::path::Path;
 
 use crate::error::MeshError;
 use crate::geometry::io::read::read_raw;
-use crate::geometry::surface::{LoadedMesh, MeshInfo, Units, load_raw_mesh};
+use crate::geometry::surface::{LoadedMesh, MeshInfo, load_raw_mesh};
+use crate::spec::Units;
 
 /// Loads a vessel mesh file (`.stl`, `.obj`, `.vtp`) in the given units.
 ///

@@ -9,8 +9,8 @@ use crate::geometry::surface::lumen::{DiameterRange, lumen_diameter};
 use crate::geometry::surface::normals::pseudo_normals;
 use crate::geometry::surface::orient::Winding;
 use crate::geometry::surface::repair::LoadedMesh;
-use crate::geometry::surface::units::Units;
 use crate::math::{Real, Vec3};
+use crate::spec::Units;
 
 /// One open boundary loop, in the file's units (as `mesh info` reports it).
 #[derive(Clone, Debug, PartialEq, Serialize)]

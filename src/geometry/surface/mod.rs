@@ -2,7 +2,7 @@
 //! orientation, openings, the lumen estimate, and `mesh info`.
 //!
 //! Pipeline: a reader's [`RawMesh`] (file units; see [`io`](crate::geometry::io)) →
-//! [`load_raw_mesh`] (scale by [`Units`], weld at 10⁻⁶ × the bounding-box diagonal, drop
+//! [`load_raw_mesh`] (scale by [`Units`](crate::spec::Units), weld at 10⁻⁶ × the bounding-box diagonal, drop
 //! collapsed triangles, topology, consistent winding, orientation, openings, warnings) →
 //! [`LoadedMesh`] → the wall ([`VesselMesh`](crate::geometry::wall::VesselMesh)). [`MeshInfo`]
 //! reports every step.
@@ -34,7 +34,6 @@ mod opening;
 mod orient;
 mod repair;
 mod topology;
-mod units;
 mod weld;
 
 pub use info::{LoopInfo, MeshInfo};
@@ -46,4 +45,3 @@ pub use opening::Opening;
 pub use orient::Winding;
 pub use repair::{LoadedMesh, load_raw_mesh};
 pub use topology::Topology;
-pub use units::Units;

@@ -8,9 +8,9 @@ use crate::geometry::surface::mesh::{RawMesh, TriangleMesh};
 use crate::geometry::surface::opening::Opening;
 use crate::geometry::surface::orient::{Winding, capped_signed_volume, flip_all, make_consistent};
 use crate::geometry::surface::topology::{Topology, boundary_loops, topology};
-use crate::geometry::surface::units::Units;
 use crate::geometry::surface::weld::weld;
 use crate::math::{Real, Vec3};
+use crate::spec::Units;
 
 /// Vertices closer than this fraction of the bounding-box diagonal are welded (the
 /// `../shared/meshes` README's convention).

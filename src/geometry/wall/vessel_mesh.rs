@@ -39,7 +39,7 @@ use crate::error::MeshError;
 use crate::geometry::centerline::CenterlineGraph;
 use crate::geometry::io::load_mesh;
 use crate::geometry::surface::{
-    DiameterRange, LoadedMesh, Opening, TriangleMesh, Units, lumen_diameter, pseudo_normals,
+    DiameterRange, LoadedMesh, Opening, TriangleMesh, lumen_diameter, pseudo_normals,
 };
 use crate::geometry::wall::cache::WallCache;
 use crate::geometry::wall::cells::{Cells, NO_CELL};
@@ -48,6 +48,7 @@ use crate::geometry::wall::query::Wall;
 use crate::geometry::wall::sample::WallSample;
 use crate::geometry::wall::triangle::{Feature, closest_point};
 use crate::math::{MIN_VAL, Real, Vec3, to_parry};
+use crate::spec::Units;
 
 /// Largest candidate list kept in the cache (level 3 above); a rebuild that finds more
 /// than 4× this many boxes in reach keeps no list.

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use serde::{Deserialize, Serialize};
 
 use crate::error::SpecError;
-use crate::geometry::surface::Units;
+use crate::spec::Units;
 
 /// Which vessel, and its dimensions for the analytic kinds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
