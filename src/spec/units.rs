@@ -10,7 +10,7 @@ use crate::math::Real;
 /// The length unit a mesh file's coordinates are in (`"m"`, `"cm"` or `"mm"`).
 ///
 /// Mesh files carry no units; segmentation tools usually write millimetres, endonav's own
-/// generators write metres. The default is metres; [`load_raw_mesh`](super::load_raw_mesh) warns when
+/// generators write metres. The default is metres; [`load_raw_mesh`](crate::geometry::surface::load_raw_mesh) warns when
 /// the result is implausible for a vessel, which catches the usual mistake.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
