@@ -1,15 +1,21 @@
 //! The force laws on the robot, one per file, and the one evaluation that sums them.
 //!
 //! - [`Law`]: the list of laws (the one place a new law is named) and their summation order;
-//! - one file per law: [`magnetic_capacity`] (eq. 13–15), [`Drag`] (eq. 9 + Stokes + wall
-//!   factor, [`haberman_sayre`]), [`apparent_weight`] (eq. 10–12), [`ElectrostaticLaw`]
-//!   (eq. 16–20), [`ContactLaw`] (eq. 21–25), [`ObstacleContactLaw`] (robot–red-cell Hertz);
+//! - one file (or folder) per law: [`magnetic_capacity`] (eq. 13–15), [`Drag`] (eq. 9 +
+//!   Stokes + wall factor, [`haberman_sayre`], in `drag/`), [`apparent_weight`]
+//!   (eq. 10–12), [`ElectrostaticLaw`] (eq. 16–20), [`ContactLaw`] (eq. 21–25),
+//!   [`ObstacleContactLaw`] (robot–red-cell Hertz);
 //! - [`ForceLaws`]: every law's constants, compiled from the spec;
 //! - [`evaluate`]: every law at one [`Sample`] of state and environment, into a
-//!   [`ForceBreakdown`] (per-law parts and their sum). RK4 stages, breakdowns and
-//!   `Simulation::forward` all go through it.
+//!   [`ForceBreakdown`] (per-law parts and their sum); breakdowns, `Simulation::forward`
+//!   and the obstacle coupling go through it, RK4 stages through [`stage_total`] (the same
+//!   laws, without the breakdown).
 //!
-//! Adding a law: its file here, a variant of [`Law`], and its line in [`ForceLaws::force`].
+//! Adding a law: its file here; its variant in [`Law`] (the list, in `law.rs`); its constants
+//! and its arm in [`ForceLaws`] (`laws.rs`). [`evaluate`] follows from [`Law::ALL`] (a
+//! compile error names what is missing); [`stage_total`], the RK4 stages' sum, lists the
+//! laws that depend on the state explicitly, and a test holds it equal to [`evaluate`] for
+//! every law alone.
 
 mod apparent_weight;
 mod breakdown;
@@ -21,16 +27,14 @@ mod law;
 mod laws;
 mod magnetic;
 mod obstacle_contact;
-mod wall_factor;
 
 pub use apparent_weight::apparent_weight;
 pub use breakdown::ForceBreakdown;
 pub use contact::{ContactLaw, ContactState};
-pub use drag::{Drag, DragLaw};
+pub use drag::{Drag, DragLaw, LAMBDA_MAX, haberman_sayre};
 pub use electrostatic::{ElectrostaticLaw, coulomb_constant};
 pub use evaluate::{Sample, evaluate, stage_total};
 pub use law::Law;
 pub use laws::{ForceLaws, Robot};
 pub use magnetic::{magnetic_capacity, magnetic_force};
 pub use obstacle_contact::{NearObstacle, ObstacleContactLaw};
-pub use wall_factor::{LAMBDA_MAX, haberman_sayre};

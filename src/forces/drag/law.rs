@@ -13,7 +13,7 @@
 //! `drag.wall_factor = "haberman_sayre_local"`, from the local lumen radius R(p) at every
 //! evaluation; with the paper's constant β only the quadratic term is corrected.
 
-use crate::forces::haberman_sayre;
+use crate::forces::drag::haberman_sayre;
 use crate::math::{Real, Vec3};
 use crate::spec::{DragSpec, WallFactorModel};
 
