@@ -4,10 +4,16 @@
 //! The physics is that of the paper in `docs/physics.md` (Sections III and V); the
 //! architecture follows MuJoCo's spec → model → data split:
 //!
-//! - [`Spec`]: what the user wrote (TOML, Table I defaults);
-//! - [`Model`]: `Model::compile(&spec)`, validated and precomputed, immutable;
+//! - [`Spec`]: what the user wrote (TOML, Table I defaults), built by
+//!   [`Spec::resolve`] from layers ([`spec`]);
+//! - [`Model`]: `Model::compile(&spec)`, validated and precomputed, read-only;
 //! - [`Data`]: the state that changes;
 //! - [`Simulation`]: `reset(seed)`, `step(action)`, `forward()`.
+//!
+//! One step: the controller's [`actuation::Action`] → [`actuation::GradientCoils`] → RK4
+//! ([`integrate`]) whose every stage sums the laws of [`forces`] at the state, the flow
+//! ([`flow`]) and the wall ([`geometry`]) sampled there → [`task`] judges it (reward, end) →
+//! observers ([`run`]) see one record.
 //!
 //! ```
 //! use endonav::{Simulation, Spec, math::Vec3};
