@@ -60,6 +60,19 @@ def test_bad_spec_is_a_value_error_naming_the_key():
         endonav.VesselNavEnv(anatomy={"diameter": -1.0})
 
 
+def test_dicts_cross_through_serde_unknown_keys_and_nulls_are_named():
+    # A dict layer is handed to the simulator as it is (no TOML written in Python): numpy
+    # values become plain numbers, an unknown key is refused naming it, a None is refused
+    # naming the layer.
+    env = endonav.VesselNavEnv(spec={"task": {"duration": np.float64(0.02), "start": np.array([0.05, 0.0, 0.0015])}})
+    obs, _ = env.reset(seed=0)
+    assert obs[1] == 0.05 and env.spec_toml.count("duration = 0.02") == 1
+    with pytest.raises(ValueError, match="radios"):
+        endonav.VesselNavEnv(spec={"robot": {"radios": 1e-4}})
+    with pytest.raises(ValueError, match="spec"):
+        endonav.VesselNavEnv(spec={"robot": {"radius": None}})
+
+
 def test_rollout_equals_the_cli_run_of_the_same_spec_and_actions(tmp_path, endonav_cli):
     # The same spec (random start and target, seed 7) and the same per-step gradients: the CLI
     # replays them from a CSV, the environment receives them as actions. Levitation is off by
