@@ -228,7 +228,7 @@ fn v_fluid_column_matches_all_three_rows() {
 ///   keyboard control; the paper gives no key step, so this is a reading, not a derivation).
 ///
 /// Tested: the model's levitation gradient is the closed form, the candidates are as stated,
-/// and the table's gradient is applied as given (no saturation) by `step_applied`. In every
+/// and the table's gradient is applied as given (no saturation) by `step(Action::Applied(..))`. In every
 /// row it exceeds the levitation gradient by 2 %, a net upward F_m,z − W_a = 6.4e-8 N, which
 /// agrees with rows 2 and 3 moving upward (v_z > 0) away from the floor.
 #[test]

@@ -36,7 +36,7 @@ class VesselNavEnv(gym.Env):
     - action: commanded gradient [T/m], Box(±max_gradient, (3,)); the simulator adds the
       levitation gradient if `[actuation] levitation` is on and saturates each component at the
       coil limit (`[actuation] max_gradient`, 1 T/m by default);
-    - observation: the vector of `endonav::export::observation` (see `OBSERVATION_NAMES` and
+    - observation: the vector of `endonav::task::Observation::vector` (see `OBSERVATION_NAMES` and
       `docs/python.md`), the same as the `.npz` export writes;
     - reward: eq. 26 (5000·Δd − 1e6·‖F_c‖, +5000 on reaching the target);
     - terminated: the target was reached; truncated: `task.duration` elapsed or the robot left
