@@ -6,10 +6,9 @@
 //! when the point is on that side. Boundary edges use their single face's normal. Openings are
 //! not walls: no cap is ever added to the queried surface.
 //!
-//! Speed (issue 3, Performance): a BVH query costs ~0.6 µs next to the wall but ~7.6 µs on
-//! the axis of a 64k-triangle cylinder, where nothing can be pruned. Queries therefore go
-//! through a [`WallCache`] and these levels, cheapest first (design and error bounds:
-//! `docs/meshes.md`):
+//! Speed: a BVH query costs ~0.6 µs next to the wall but ~7.6 µs on the axis of a
+//! 64k-triangle cylinder, where nothing can be pruned. Queries therefore go through a
+//! [`WallCache`] and these levels, cheapest first (design and error bounds: `docs/meshes.md`):
 //! 0. **cell** (once [`prepare_contact`](VesselMesh::prepare_contact) ran): `p` lies in the
 //!    certified cell of the last nearest face or of a face a few cells away
 //!    (`geometry::wall::cells`): exact, a few dot products.
