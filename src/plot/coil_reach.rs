@@ -1,9 +1,9 @@
 //! The figure of a coil system's reach: the largest |(b̂·∇)B| and |B| within its limits over
 //! the workspace's mid-plane z = 0 (`endonav coils info --figure FILE`).
 
-use image::ImageEncoder as _;
 use plotters::prelude::*;
 
+use super::output::{Drawing, render};
 use super::style::{FONT, LABEL_SIZE, TITLE_SIZE};
 use super::{Format, PlotError};
 use crate::actuation::{CoilSystem, max_gradient_at};
@@ -107,6 +107,29 @@ where
     Ok(())
 }
 
+/// The reach figure of a coil system over the square of half-width `half` \[m\].
+struct Reach<'a> {
+    system: &'a CoilSystem,
+    name: &'a str,
+    half: Real,
+}
+
+impl Drawing for Reach<'_> {
+    fn size(&self) -> (u32, u32) {
+        SIZE
+    }
+
+    fn draw_on<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<(), PlotError>
+    where
+        DB::ErrorType: 'static,
+    {
+        draw(root, self.system, self.name, self.half)
+    }
+}
+
 /// Renders the reach figure of `system` (called `name`) over its workspace (0.2 m when it
 /// has none) as PNG or SVG bytes.
 pub fn coil_reach_figure(
@@ -114,31 +137,6 @@ pub fn coil_reach_figure(
     name: &str,
     format: Format,
 ) -> Result<Vec<u8>, PlotError> {
-    super::style::register_fonts()?;
     let half = system.workspace.map_or(0.1, |w| 0.5 * w.x.min(w.y));
-    let (w, h) = SIZE;
-    match format {
-        Format::Png => {
-            let mut rgb = vec![0u8; w as usize * h as usize * 3];
-            {
-                let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
-                draw(&root, system, name, half)?;
-                root.present()?;
-            }
-            let mut png = Vec::new();
-            image::codecs::png::PngEncoder::new(&mut png)
-                .write_image(&rgb, w, h, image::ColorType::Rgb8)
-                .map_err(|e| PlotError::Draw(format!("PNG encoding: {e}")))?;
-            Ok(png)
-        }
-        Format::Svg => {
-            let mut svg = String::new();
-            {
-                let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
-                draw(&root, system, name, half)?;
-                root.present()?;
-            }
-            Ok(svg.into_bytes())
-        }
-    }
+    render(&Reach { system, name, half }, format)
 }

@@ -4,6 +4,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use image::ImageEncoder as _;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::{Figure, PlotError, RunData};
@@ -43,16 +44,47 @@ impl Format {
     }
 }
 
+/// Something drawn on a plotters drawing area, whatever the backend.
+pub trait Drawing {
+    /// Size of the picture \[px\].
+    fn size(&self) -> (u32, u32);
+    /// Draws onto `root`.
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// A figure of a run, as a [`Drawing`].
+struct RunFigure<'a>(Figure, &'a RunData);
+
+impl Drawing for RunFigure<'_> {
+    fn size(&self) -> (u32, u32) {
+        self.0.size()
+    }
+
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError>
+    where
+        DB::ErrorType: 'static,
+    {
+        self.0.draw(root, self.1)
+    }
+}
+
 /// Renders `figure` to the bytes of a PNG or SVG file.
 pub fn encode(figure: Figure, run: &RunData, format: Format) -> Result<Vec<u8>, PlotError> {
+    render(&RunFigure(figure, run), format)
+}
+
+/// Renders `drawing` to the bytes of a PNG (8-bit RGB) or SVG file.
+pub fn render(drawing: &impl Drawing, format: Format) -> Result<Vec<u8>, PlotError> {
     super::style::register_fonts()?;
-    let (w, h) = figure.size();
+    let (w, h) = drawing.size();
     match format {
         Format::Png => {
             let mut rgb = vec![0u8; w as usize * h as usize * 3];
             {
                 let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
-                figure.draw(&root, run)?;
+                drawing.draw_on(&root)?;
                 root.present()?;
             }
             let mut png = Vec::new();
@@ -65,7 +97,7 @@ pub fn encode(figure: Figure, run: &RunData, format: Format) -> Result<Vec<u8>, 
             let mut svg = String::new();
             {
                 let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
-                figure.draw(&root, run)?;
+                drawing.draw_on(&root)?;
                 root.present()?;
             }
             Ok(svg.into_bytes())

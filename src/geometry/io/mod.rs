@@ -15,6 +15,7 @@ mod pvd;
 mod read;
 mod stl;
 mod vmtk;
+mod vtk_walk;
 mod vtk_xml;
 mod vtp;
 mod vtu;

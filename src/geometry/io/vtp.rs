@@ -11,12 +11,11 @@
 
 use std::path::Path;
 
-use quick_xml::events::{BytesStart, Event};
+use quick_xml::events::BytesStart;
 
 use crate::error::MeshError;
-use crate::geometry::io::vtk_xml::{
-    Appended, DataArrayTag, FileAttrs, VtkType, decode_data_array, split_appended,
-};
+use crate::geometry::io::vtk_walk::{RawArray, VtkHandler, walk};
+use crate::geometry::io::vtk_xml::{Appended, FileAttrs, VtkType};
 use crate::math::Vec3;
 
 /// One named point-data array: `components` values per point, stored point-major.
@@ -150,85 +149,52 @@ pub fn read_vtk_polydata(path: &Path) -> Result<PolyData, MeshError> {
 
 /// Parses the bytes of a `.vtp` file; the error is the defect (without the file name).
 pub fn parse_vtk_polydata(bytes: &[u8]) -> Result<PolyData, String> {
-    // Raw appended data is arbitrary binary: split it off before the XML parser sees it.
-    let (xml, appended) = split_appended(bytes)?;
-    let mut reader = quick_xml::Reader::from_reader(xml);
-    let mut buf = Vec::new();
-    let mut file = FileAttrs::default();
-    let mut pd = PolyData::default();
-    // Element names from the root down to the current one.
-    let mut stack: Vec<Vec<u8>> = Vec::new();
-    let mut current: Option<PendingArray> = None;
-    let mut piece = PieceArrays::default();
-    let mut seen_vtkfile = false;
-    loop {
-        let ev = reader
-            .read_event_into(&mut buf)
-            .map_err(|e| format!("malformed XML: {e}"))?;
-        match ev {
-            Event::Start(ref e) | Event::Empty(ref e) => {
-                let empty = matches!(ev, Event::Empty(_));
-                let name = e.name().as_ref().to_vec();
-                match name.as_slice() {
-                    b"VTKFile" => {
-                        seen_vtkfile = true;
-                        file = FileAttrs::from_tag(e)?;
-                    }
-                    b"Piece" => piece = PieceArrays::default(),
-                    b"DataArray" => {
-                        let parent = stack.last().cloned().unwrap_or_default();
-                        let arr = PendingArray::from_tag(e, parent)?;
-                        if empty {
-                            let data = arr.decode(&file, appended)?;
-                            piece.push(arr.section, arr.name, arr.components, data);
-                        } else {
-                            current = Some(arr);
-                        }
-                    }
-                    _ => {}
-                }
-                if !empty {
-                    stack.push(name);
-                }
-            }
-            Event::Text(t) => {
-                if let Some(arr) = current.as_mut()
-                    && stack.last().map(|n| n.as_slice()) == Some(b"DataArray")
-                {
-                    arr.text
-                        .push_str(&t.decode().map_err(|e| format!("text: {e}"))?);
-                }
-            }
-            Event::End(e) => {
-                let name = e.name().as_ref().to_vec();
-                stack.pop();
-                match name.as_slice() {
-                    b"DataArray" => {
-                        if let Some(arr) = current.take() {
-                            let data = arr.decode(&file, appended)?;
-                            piece.push(arr.section, arr.name, arr.components, data);
-                        }
-                    }
-                    b"Piece" => std::mem::take(&mut piece).append_to(&mut pd)?,
-                    _ => {}
-                }
-            }
-            Event::Eof => break,
-            _ => {}
-        }
-        buf.clear();
-    }
-    if !seen_vtkfile {
-        return Err("no <VTKFile> element".into());
-    }
-    if file.kind != "PolyData" {
-        return Err(format!("VTKFile type is {:?}, not PolyData", file.kind));
-    }
+    let mut r = PolyReader::default();
+    walk(bytes, "PolyData", &mut r)?;
     // A file cut inside its last piece (appended data splits the XML there).
-    if piece.any() {
-        piece.append_to(&mut pd)?;
+    if r.piece.any() {
+        r.piece.append_to(&mut r.pd)?;
     }
-    Ok(pd)
+    Ok(r.pd)
+}
+
+/// The surface read so far and the piece being read.
+#[derive(Default)]
+struct PolyReader {
+    pd: PolyData,
+    piece: PieceArrays,
+}
+
+impl VtkHandler for PolyReader {
+    fn open(&mut self, e: &BytesStart) -> Result<(), String> {
+        if e.name().as_ref() == b"Piece" {
+            self.piece = PieceArrays::default();
+        }
+        Ok(())
+    }
+
+    fn array(
+        &mut self,
+        arr: RawArray,
+        file: &FileAttrs,
+        appended: Option<Appended>,
+    ) -> Result<(), String> {
+        let (section, ty) = classify(&arr)?;
+        // Sections we ignore are not decoded.
+        if section != Section::Other {
+            let values = arr.decode(ty, file, appended)?;
+            self.piece
+                .push(section, arr.tag.name, arr.tag.components, values);
+        }
+        Ok(())
+    }
+
+    fn close(&mut self, name: &[u8]) -> Result<(), String> {
+        if name == b"Piece" {
+            std::mem::take(&mut self.piece).append_to(&mut self.pd)?;
+        }
+        Ok(())
+    }
 }
 
 /// Where a `<DataArray>` belongs.
@@ -250,71 +216,31 @@ enum CellKind {
     Strips = 3,
 }
 
-/// A `<DataArray>` being read.
-#[derive(Debug)]
-struct PendingArray {
-    section: Section,
-    name: String,
-    ty: VtkType,
-    components: usize,
-    format: String,
-    offset: Option<usize>,
-    text: String,
-}
-
-impl PendingArray {
-    fn from_tag(e: &BytesStart, parent: Vec<u8>) -> Result<Self, String> {
-        let section = match parent.as_slice() {
-            b"Points" => Section::Points,
-            b"PointData" => Section::PointData,
-            b"CellData" => Section::CellData,
-            b"Verts" => Section::Cells(CellKind::Verts),
-            b"Lines" => Section::Cells(CellKind::Lines),
-            b"Strips" => Section::Cells(CellKind::Strips),
-            b"Polys" => Section::Cells(CellKind::Polys),
-            _ => Section::Other,
-        };
-        let tag = DataArrayTag::parse(e)?;
-        let ty = tag.ty;
-        let mut arr = PendingArray {
-            section,
-            name: tag.name,
-            ty: VtkType::F32,
-            components: tag.components,
-            format: tag.format,
-            offset: tag.offset,
-            text: String::new(),
-        };
-        // Arrays we do not use (field data, string cell data) may have exotic types: skip,
-        // don't fail.
-        if section == Section::CellData && ty.as_deref().is_none_or(|t| VtkType::parse(t).is_err())
-        {
-            arr.section = Section::Other;
-        }
-        arr.ty = match (ty, arr.section) {
-            (Some(t), Section::Other) => VtkType::parse(&t).unwrap_or(VtkType::U8),
-            (Some(t), _) => VtkType::parse(&t)?,
-            (None, Section::Other) => VtkType::U8,
-            (None, _) => return Err(format!("DataArray {:?} without a type", arr.name)),
-        };
-        Ok(arr)
+/// Where `arr` belongs and the type its values are read as.
+fn classify(arr: &RawArray) -> Result<(Section, VtkType), String> {
+    let mut section = match arr.parent.as_slice() {
+        b"Points" => Section::Points,
+        b"PointData" => Section::PointData,
+        b"CellData" => Section::CellData,
+        b"Verts" => Section::Cells(CellKind::Verts),
+        b"Lines" => Section::Cells(CellKind::Lines),
+        b"Strips" => Section::Cells(CellKind::Strips),
+        b"Polys" => Section::Cells(CellKind::Polys),
+        _ => Section::Other,
+    };
+    let ty = arr.tag.ty.as_deref();
+    // Arrays we do not use (field data, string cell data) may have exotic types: skip,
+    // don't fail.
+    if section == Section::CellData && ty.is_none_or(|t| VtkType::parse(t).is_err()) {
+        section = Section::Other;
     }
-
-    /// The array's values as f64 (empty for sections we ignore).
-    fn decode(&self, file: &FileAttrs, appended: Option<Appended>) -> Result<Vec<f64>, String> {
-        if self.section == Section::Other {
-            return Ok(Vec::new());
-        }
-        decode_data_array(
-            &self.name,
-            &self.format,
-            &self.text,
-            self.offset,
-            self.ty,
-            file,
-            appended,
-        )
-    }
+    let ty = match (ty, section) {
+        (Some(t), Section::Other) => VtkType::parse(t).unwrap_or(VtkType::U8),
+        (Some(t), _) => VtkType::parse(t)?,
+        (None, Section::Other) => VtkType::U8,
+        (None, _) => return Err(format!("DataArray {:?} without a type", arr.tag.name)),
+    };
+    Ok((section, ty))
 }
 
 /// The arrays of one `<Piece>` until it ends.

@@ -8,12 +8,11 @@
 
 use std::path::Path;
 
-use quick_xml::events::{BytesStart, Event};
+use quick_xml::events::BytesStart;
 
 use crate::error::MeshError;
-use crate::geometry::io::vtk_xml::{
-    Appended, DataArrayTag, FileAttrs, VtkType, attrs, decode_data_array, split_appended,
-};
+use crate::geometry::io::vtk_walk::{RawArray, VtkHandler, walk};
+use crate::geometry::io::vtk_xml::{Appended, FileAttrs, VtkType, attrs};
 use crate::geometry::io::vtp::PointArray;
 use crate::math::Vec3;
 
@@ -137,39 +136,22 @@ enum Section {
     Other,
 }
 
-/// A `<DataArray>` being read.
-struct Pending {
-    section: Section,
-    name: String,
-    ty: VtkType,
-    components: usize,
-    format: String,
-    offset: Option<usize>,
-    text: String,
-}
-
-impl Pending {
-    fn from_tag(e: &BytesStart, section: Section) -> Result<Self, String> {
-        let tag = DataArrayTag::parse(e)?;
-        let ty = tag.ty;
-        let mut p = Pending {
-            section,
-            name: tag.name,
-            ty: VtkType::F32,
-            components: tag.components,
-            format: tag.format,
-            offset: tag.offset,
-            text: String::new(),
-        };
-        match (ty, section) {
-            (_, Section::Other) => {}
-            (Some(t), _) => {
-                p.ty = VtkType::parse(&t).map_err(|e| format!("DataArray {:?}: {e}", p.name))?
-            }
-            (None, _) => return Err(format!("DataArray {:?} without a type", p.name)),
+/// Where `arr` belongs and the type its values are read as.
+fn classify(arr: &RawArray) -> Result<(Section, VtkType), String> {
+    let section = match arr.parent.as_slice() {
+        b"Points" => Section::Points,
+        b"PointData" => Section::PointData,
+        b"Cells" => Section::Cells,
+        _ => Section::Other,
+    };
+    let ty = match (&arr.tag.ty, section) {
+        (_, Section::Other) => VtkType::F32,
+        (Some(t), _) => {
+            VtkType::parse(t).map_err(|e| format!("DataArray {:?}: {e}", arr.tag.name))?
         }
-        Ok(p)
-    }
+        (None, _) => return Err(format!("DataArray {:?} without a type", arr.tag.name)),
+    };
+    Ok((section, ty))
 }
 
 /// The arrays of one `<Piece>`.
@@ -186,97 +168,75 @@ struct Piece {
 
 /// Parses the bytes of a `.vtu` file; the error is the defect (without the file name).
 pub fn parse_vtk_unstructured(bytes: &[u8]) -> Result<UnstructuredGrid, String> {
-    let (xml, appended) = split_appended(bytes)?;
-    let mut reader = quick_xml::Reader::from_reader(xml);
-    let mut buf = Vec::new();
-    let mut file = FileAttrs::default();
-    let mut grid = UnstructuredGrid {
-        offsets: vec![0],
-        ..Default::default()
+    let mut r = GridReader {
+        grid: UnstructuredGrid {
+            offsets: vec![0],
+            ..Default::default()
+        },
+        piece: Piece::default(),
     };
-    let mut stack: Vec<Vec<u8>> = Vec::new();
-    let mut current: Option<Pending> = None;
-    let mut piece = Piece::default();
-    let mut seen_vtkfile = false;
-    loop {
-        let ev = reader
-            .read_event_into(&mut buf)
-            .map_err(|e| format!("malformed XML: {e}"))?;
-        match ev {
-            Event::Start(ref e) | Event::Empty(ref e) => {
-                let empty = matches!(ev, Event::Empty(_));
-                let name = e.name().as_ref().to_vec();
-                match name.as_slice() {
-                    b"VTKFile" => {
-                        seen_vtkfile = true;
-                        file = FileAttrs::from_tag(e)?;
-                    }
-                    b"Piece" => {
-                        piece = Piece {
-                            any: true,
-                            declared: piece_counts(e)?,
-                            ..Piece::default()
-                        }
-                    }
-                    b"DataArray" => {
-                        let section = match stack.last().map(|n| n.as_slice()) {
-                            Some(b"Points") => Section::Points,
-                            Some(b"PointData") => Section::PointData,
-                            Some(b"Cells") => Section::Cells,
-                            _ => Section::Other,
-                        };
-                        let arr = Pending::from_tag(e, section)?;
-                        if empty {
-                            finish(arr, &file, appended, &mut piece)?;
-                        } else {
-                            current = Some(arr);
-                        }
-                    }
-                    _ => {}
-                }
-                if !empty {
-                    stack.push(name);
-                }
-            }
-            Event::Text(t) => {
-                if let Some(arr) = current.as_mut()
-                    && stack.last().map(|n| n.as_slice()) == Some(b"DataArray")
-                {
-                    arr.text
-                        .push_str(&t.decode().map_err(|e| format!("text: {e}"))?);
-                }
-            }
-            Event::End(e) => {
-                stack.pop();
-                match e.name().as_ref() {
-                    b"DataArray" => {
-                        if let Some(arr) = current.take() {
-                            finish(arr, &file, appended, &mut piece)?;
-                        }
-                    }
-                    b"Piece" => append_piece(std::mem::take(&mut piece), &mut grid)?,
-                    _ => {}
-                }
-            }
-            Event::Eof => break,
-            _ => {}
-        }
-        buf.clear();
-    }
-    if !seen_vtkfile {
-        return Err("no <VTKFile> element".into());
-    }
-    if file.kind != "UnstructuredGrid" {
-        return Err(format!(
-            "VTKFile type is {:?}, not UnstructuredGrid",
-            file.kind
-        ));
-    }
+    walk(bytes, "UnstructuredGrid", &mut r)?;
     // A file cut inside its last piece (appended data splits the XML there).
-    if piece.any {
-        append_piece(piece, &mut grid)?;
+    if r.piece.any {
+        append_piece(r.piece, &mut r.grid)?;
     }
-    Ok(grid)
+    Ok(r.grid)
+}
+
+/// The grid read so far and the piece being read.
+struct GridReader {
+    grid: UnstructuredGrid,
+    piece: Piece,
+}
+
+impl VtkHandler for GridReader {
+    fn open(&mut self, e: &BytesStart) -> Result<(), String> {
+        if e.name().as_ref() == b"Piece" {
+            self.piece = Piece {
+                any: true,
+                declared: piece_counts(e)?,
+                ..Piece::default()
+            };
+        }
+        Ok(())
+    }
+
+    fn array(
+        &mut self,
+        arr: RawArray,
+        file: &FileAttrs,
+        appended: Option<Appended>,
+    ) -> Result<(), String> {
+        let (section, ty) = classify(&arr)?;
+        if section == Section::Other {
+            return Ok(());
+        }
+        let values = arr.decode(ty, file, appended)?;
+        let piece = &mut self.piece;
+        match section {
+            Section::Points => piece.points = Some(values),
+            Section::PointData => piece.point_data.push(PointArray {
+                name: arr.tag.name,
+                components: arr.tag.components,
+                values,
+            }),
+            Section::Cells => match arr.tag.name.as_str() {
+                "connectivity" => piece.connectivity = Some(values),
+                "offsets" => piece.offsets = Some(values),
+                "types" => piece.types = Some(values),
+                _ => {}
+            },
+            Section::Other => {}
+        }
+        Ok(())
+    }
+
+    fn close(&mut self, name: &[u8]) -> Result<(), String> {
+        if name == b"Piece" {
+            append_piece(std::mem::take(&mut self.piece), &mut self.grid)?;
+        }
+        Ok(())
+    }
 }
 
 /// `NumberOfPoints` and `NumberOfCells` of a `<Piece>` tag.
@@ -294,42 +254,6 @@ fn piece_counts(e: &BytesStart) -> Result<(Option<usize>, Option<usize>), String
         }
     }
     Ok(out)
-}
-
-fn finish(
-    arr: Pending,
-    file: &FileAttrs,
-    appended: Option<Appended>,
-    piece: &mut Piece,
-) -> Result<(), String> {
-    if arr.section == Section::Other {
-        return Ok(());
-    }
-    let values = decode_data_array(
-        &arr.name,
-        &arr.format,
-        &arr.text,
-        arr.offset,
-        arr.ty,
-        file,
-        appended,
-    )?;
-    match arr.section {
-        Section::Points => piece.points = Some(values),
-        Section::PointData => piece.point_data.push(PointArray {
-            name: arr.name,
-            components: arr.components,
-            values,
-        }),
-        Section::Cells => match arr.name.as_str() {
-            "connectivity" => piece.connectivity = Some(values),
-            "offsets" => piece.offsets = Some(values),
-            "types" => piece.types = Some(values),
-            _ => {}
-        },
-        Section::Other => {}
-    }
-    Ok(())
 }
 
 fn as_index(v: f64, what: &str) -> Result<usize, String> {
