@@ -216,6 +216,41 @@ enum CellKind {
     Strips = 3,
 }
 
+/// Appends a piece's point arrays (`npts` points) to those of the pieces before (`first`:
+/// there were none). An array absent from the first piece cannot be aligned: refused when
+/// `refuse_late`, else dropped.
+pub(super) fn append_point_arrays(
+    all: &mut Vec<PointArray>,
+    piece: Vec<PointArray>,
+    npts: usize,
+    first: bool,
+    refuse_late: bool,
+) -> Result<(), String> {
+    for arr in piece {
+        if arr.values.len() != npts * arr.components {
+            return Err(format!(
+                "DataArray {:?}: {} values for {npts} points × {} components",
+                arr.name,
+                arr.values.len(),
+                arr.components
+            ));
+        }
+        match all.iter_mut().find(|a| a.name == arr.name) {
+            Some(a) if a.components == arr.components => a.values.extend(arr.values),
+            Some(_) => return Err(format!("DataArray {:?} changes shape", arr.name)),
+            None if first => all.push(arr),
+            None if refuse_late => {
+                return Err(format!(
+                    "DataArray {:?} missing from the first piece",
+                    arr.name
+                ));
+            }
+            None => {}
+        }
+    }
+    Ok(())
+}
+
 /// Where `arr` belongs and the type its values are read as.
 fn classify(arr: &RawArray) -> Result<(Section, VtkType), String> {
     let mut section = match arr.parent.as_slice() {
@@ -288,22 +323,7 @@ impl PieceArrays {
         let npts = pts.len() / 3;
         pd.points
             .extend(pts.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])));
-        for arr in self.point_data {
-            if arr.values.len() != npts * arr.components {
-                return Err(format!(
-                    "point array {:?} has {} values for {npts} points × {} components",
-                    arr.name,
-                    arr.values.len(),
-                    arr.components
-                ));
-            }
-            match pd.point_data.iter_mut().find(|a| a.name == arr.name) {
-                Some(a) if a.components == arr.components => a.values.extend(arr.values),
-                Some(_) => return Err(format!("point array {:?} changes shape", arr.name)),
-                None if base == 0 => pd.point_data.push(arr),
-                None => {} // present only in a later piece: cannot be aligned, dropped
-            }
-        }
+        append_point_arrays(&mut pd.point_data, self.point_data, npts, base == 0, false)?;
         let had_cells = !(pd.verts.is_empty()
             && pd.lines.is_empty()
             && pd.polys.is_empty()

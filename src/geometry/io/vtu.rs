@@ -13,7 +13,7 @@ use quick_xml::events::BytesStart;
 use crate::error::MeshError;
 use crate::geometry::io::vtk_walk::{RawArray, VtkHandler, walk};
 use crate::geometry::io::vtk_xml::{Appended, FileAttrs, VtkType, attrs};
-use crate::geometry::io::vtp::PointArray;
+use crate::geometry::io::vtp::{PointArray, append_point_arrays};
 use crate::math::Vec3;
 
 /// VTK's cell type number of the linear tetrahedron (`VTK_TETRA`).
@@ -284,27 +284,7 @@ fn append_piece(p: Piece, grid: &mut UnstructuredGrid) -> Result<(), String> {
     }
     grid.points
         .extend(pts.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])));
-    for arr in p.point_data {
-        if arr.values.len() != npts * arr.components {
-            return Err(format!(
-                "DataArray {:?}: {} values for {npts} points × {} components",
-                arr.name,
-                arr.values.len(),
-                arr.components
-            ));
-        }
-        match grid.point_data.iter_mut().find(|a| a.name == arr.name) {
-            Some(a) if a.components == arr.components => a.values.extend(arr.values),
-            Some(_) => return Err(format!("DataArray {:?} changes shape", arr.name)),
-            None if base == 0 => grid.point_data.push(arr),
-            None => {
-                return Err(format!(
-                    "DataArray {:?} missing from the first piece",
-                    arr.name
-                ));
-            }
-        }
-    }
+    append_point_arrays(&mut grid.point_data, p.point_data, npts, base == 0, true)?;
     let conn = p.connectivity.unwrap_or_default();
     let offs = p.offsets.unwrap_or_default();
     let types = p.types.unwrap_or_default();
