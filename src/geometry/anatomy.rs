@@ -181,6 +181,42 @@ impl Anatomy {
         }
     }
 
+    /// [`query_exact`](Self::query_exact), but a mesh may answer [`WallSample::far`] where its
+    /// facets are provably farther than `reach` \[m\] ([`VesselMesh::query_facets_within`]).
+    pub fn query_exact_within(&self, p: &Vec3, reach: Real, cache: &mut WallCache) -> WallSample {
+        match self {
+            Anatomy::Cylinder { tube, .. } => tube.query(p, cache),
+            Anatomy::Mesh { mesh, .. } => mesh.query_facets_within(p, reach, cache),
+        }
+    }
+
+    /// The bound on the distance between the wall model's answer at `p` and the exact
+    /// wall's \[m\], right after a [`Wall::query_within`] at `p` with the same cache: the
+    /// smooth wall's [`SmoothWall::facet_error`](crate::geometry::SmoothWall::facet_error);
+    /// 0 for the facets and the analytic tube (exact).
+    pub fn model_error(&self, p: &Vec3, cache: &WallCache) -> Real {
+        match self {
+            Anatomy::Mesh { mesh, .. } => mesh.smooth().map_or(0.0, |s| s.facet_error(p, cache)),
+            Anatomy::Cylinder { .. } => 0.0,
+        }
+    }
+
+    /// Narrows a mesh's smooth wall to `band` \[m\] ([`VesselMesh::narrow_smooth`]):
+    /// for callers that need the wall only near it (the red cells).
+    pub fn narrow_smooth(&mut self, band: Real) {
+        if let Anatomy::Mesh { mesh, .. } = self {
+            mesh.narrow_smooth(band);
+        }
+    }
+
+    /// Sets a mesh's [`VesselMesh::far_tolerance`] (nothing for the analytic tube): infinity
+    /// for callers that use far samples only as a proof of no contact.
+    pub fn set_far_tolerance(&mut self, tolerance: Real) {
+        if let Anatomy::Mesh { mesh, .. } = self {
+            mesh.far_tolerance = tolerance;
+        }
+    }
+
     /// The flow direction where the flow is uniform: the inlet branch's tangent.
     pub fn inlet_direction(&self) -> Vec3 {
         match self {

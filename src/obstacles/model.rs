@@ -47,6 +47,11 @@ pub struct ObstacleModel {
     pub mesh_wall: Option<Arc<Anatomy>>,
 }
 
+/// Distance from a mesh wall within which a body's centre is also checked against the exact
+/// facets \[m\]: above the smooth wall's error ½κh² on the meshes this is used with
+/// (h ≤ 0.4 mm, κ ≤ 1/0.6 mm: at most 0.13 mm; `docs/meshes.md`).
+pub(crate) const EXACT_CHECK: Real = 0.2e-3;
+
 impl ObstacleModel {
     /// Compiles the `[obstacles]` section against the robot, fluid and anatomy of `spec`;
     /// `None` when there are no obstacles.
@@ -59,7 +64,21 @@ impl ObstacleModel {
         let wall = ObstacleWall::of_anatomy(anatomy, o.tube_sides);
         let mut m = Self::compile_with_wall(spec, wall, anatomy.nominal_radius())?;
         if matches!(anatomy, Anatomy::Mesh { .. }) {
-            m.mesh_wall = Some(Arc::new(anatomy.clone()));
+            // The bodies use far samples only as the proof that they cannot touch the wall
+            // (`world::wall_constraint`, `fit_inside`): no refresh for the far-field estimate.
+            let mut wall = anatomy.clone();
+            wall.set_far_tolerance(Real::INFINITY);
+            // They need the wall's value within their contact reach (≪ the robot's) and
+            // [`EXACT_CHECK`]: half the robot's band keeps the field there and thins the
+            // supports' boxes.
+            let band = match &wall {
+                Anatomy::Mesh { mesh, .. } => mesh.smooth().map(|s| s.band()),
+                Anatomy::Cylinder { .. } => None,
+            };
+            if let Some(band) = band {
+                wall.narrow_smooth((0.5 * band).max(EXACT_CHECK));
+            }
+            m.mesh_wall = Some(Arc::new(wall));
         }
         Ok(Some(m))
     }

@@ -14,6 +14,7 @@ use crate::flow::FlowField;
 use crate::forces::NearObstacle;
 use crate::geometry::{Anatomy, Wall, WallCache};
 use crate::math::{MIN_VAL, Real, Vec3};
+use crate::obstacles::model::EXACT_CHECK;
 use crate::obstacles::near::{NearCache, scan};
 use crate::obstacles::rapier_set::RapierSet;
 use crate::obstacles::wall::SegmentRef;
@@ -623,14 +624,23 @@ impl ObstacleWorld {
         let cache = &mut self.wall_caches[i];
         let s = &mut self.states[i];
         let mut moved = false;
-        let w = wall.query_within(&s.position, EXACT_CHECK, cache);
+        // A far sample proves both walls farther than `c_min` (the smooth wall's far proof is
+        // the facets' beyond `c_min` plus its slack, `VesselMesh::query_within`).
+        let w = wall.query_within(&s.position, c_min, cache);
         if !w.far && w.distance < c_min && w.distance.is_finite() {
             s.position += w.normal * (c_min - w.distance);
             moved = true;
         }
-        if !w.far && w.distance < EXACT_CHECK {
-            let e = wall.query_exact(&s.position, cache);
-            if e.distance < c_min && e.distance.is_finite() {
+        // The exact facets too where the wall model may be off by more than the margin left
+        // (and within [`EXACT_CHECK`], as on meshes without the error terms).
+        if !w.far
+            && w.distance < EXACT_CHECK
+            && (moved || w.distance < c_min + wall.model_error(&s.position, cache))
+        {
+            // Far beyond half the check's distance (a far proof there keeps the facets'
+            // candidate lists, `VesselMesh::query_facets_within`): not within `c_min`.
+            let e = wall.query_exact_within(&s.position, c_min.max(0.5 * EXACT_CHECK), cache);
+            if !e.far && e.distance < c_min && e.distance.is_finite() {
                 s.position += e.normal * (c_min - e.distance);
                 moved = true;
             }
@@ -645,11 +655,6 @@ impl ObstacleWorld {
         moved
     }
 }
-
-/// Distance from a mesh wall within which a body's centre is also checked against the exact
-/// facets \[m\]: above the smooth wall's error ½κh² on the meshes this is used with
-/// (h ≤ 0.4 mm, κ ≤ 1/0.6 mm: at most 0.13 mm; `docs/meshes.md`).
-pub(crate) const EXACT_CHECK: Real = 0.2e-3;
 
 /// A body's velocity `v` \[m/s\] at `p` \[m\] after the wall's contact over a step of `h`
 /// \[s\]: the component into the wall is cut so that its bounding sphere (radius `a` \[m\])

@@ -51,6 +51,14 @@ pub struct WallCache {
     /// The smooth wall's vertex list: every vertex whose support comes within the wall's
     /// margin of `smooth_anchor`.
     pub smooth: Vec<u32>,
+    /// Where the smooth wall's short list was filtered from `smooth` \[m\] (NaN when none).
+    pub hot_anchor: Vec3,
+    /// The short list: the vertices of `smooth` whose support comes within the wall's short
+    /// radius of `hot_anchor` (every vertex that can weigh on a query there).
+    pub hot: Vec<u32>,
+    /// Where the last smooth sample was taken \[m\] (NaN when none) and its distance \[m\].
+    pub smooth_at: Vec3,
+    pub smooth_distance: Real,
     /// How many queries each level answered: far, same triangle, candidates, full BVH
     /// (diagnostics for benchmarks).
     pub levels: [u64; 4],
@@ -76,6 +84,10 @@ impl Default for WallCache {
             cell: u32::MAX,
             smooth_anchor: nan,
             smooth: Vec::new(),
+            hot_anchor: nan,
+            hot: Vec::new(),
+            smooth_at: nan,
+            smooth_distance: Real::NAN,
             levels: [0; 4],
         }
     }

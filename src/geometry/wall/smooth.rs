@@ -19,7 +19,9 @@
 //! Each query blends the vertices whose support holds p. A per-robot list in the
 //! [`WallCache`] holds every vertex whose support comes within `margin` of the point where the
 //! list was built (hᵢ and sᵢ are 1-Lipschitz in p, so the list is exact while p stays within
-//! `margin` of it); a BVH over the supports' boxes rebuilds it.
+//! `margin` of it); a BVH over the supports' boxes rebuilds it. The blend runs over a short
+//! list filtered from it by the same bound for a radius [`SHORT`] × `margin`, so that a robot
+//! resting or sliding on the wall blends only the vertices that can weigh where it is.
 
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
@@ -68,6 +70,11 @@ struct Vertex {
     extent: Matrix3<Real>,
 }
 
+/// The short list's radius as a fraction of the list's margin \[-\]: a robot resting or
+/// sliding on the wall blends only the few vertices that can weigh within this radius, and
+/// refilters them from the cached list when it moves farther.
+pub(crate) const SHORT: Real = 0.25;
+
 /// The smooth wall of one mesh.
 #[derive(Clone)]
 pub struct SmoothWall {
@@ -75,11 +82,17 @@ pub struct SmoothWall {
     bvh: Option<Bvh>,
     /// How far a query may move from where its cached list was built \[m\].
     margin: Real,
+    /// How far a query may move from where its short list was filtered (`SHORT` × `margin`)
+    /// \[m\].
+    short: Real,
     /// The band \[m\].
     band: Real,
     /// Window: full weight for |fᵢ| ≤ `h0`, none for |fᵢ| ≥ `h1` \[m\].
     h0: Real,
     h1: Real,
+    /// The bound on the smooth wall's distance from the facets that far proofs add to a
+    /// caller's reach (see [`slack`](Self::slack)) \[m\].
+    slack: Real,
 }
 
 impl std::fmt::Debug for SmoothWall {
@@ -205,9 +218,11 @@ impl SmoothWall {
             vertices,
             bvh: None,
             margin: 0.0,
+            short: 0.0,
             band: Real::NAN,
             h0: 0.0,
             h1: 0.0,
+            slack: 0.0,
         };
         wall.set_band(band);
         wall
@@ -224,6 +239,7 @@ impl SmoothWall {
             return;
         }
         self.band = band;
+        self.slack = 0.4 * band;
         self.h0 = WINDOW.0 * band;
         self.h1 = WINDOW.1 * band;
         let h1 = self.h1;
@@ -245,6 +261,7 @@ impl SmoothWall {
             .collect();
         sigmas.sort_unstable_by(Real::total_cmp);
         self.margin = 0.5 * sigmas.get(sigmas.len() / 2).copied().unwrap_or(0.0);
+        self.short = SHORT * self.margin;
         self.bvh = (!boxes.is_empty()).then(|| Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes));
     }
 
@@ -258,8 +275,14 @@ impl SmoothWall {
         if cache.smooth.is_empty() {
             return None;
         }
-        let (f, g) = self.blend(p, &cache.smooth)?;
+        let moved = (p - cache.hot_anchor).norm_squared();
+        if moved.is_nan() || moved > self.short * self.short {
+            self.filter(p, cache);
+        }
+        let (f, g) = self.blend(p, &cache.hot)?;
         let normal = g.try_normalize(MIN_VAL)?;
+        cache.smooth_at = *p;
+        cache.smooth_distance = f;
         Some(WallSample {
             distance: f,
             normal,
@@ -276,12 +299,63 @@ impl SmoothWall {
         moved.is_nan() || moved > self.margin * self.margin
     }
 
+    /// Whether the last smooth sample proves the facets within `reach` + [`slack`](Self::slack)
+    /// of `p` \[m\]: its distance plus the distance moved since is below `reach` (the facets
+    /// are within the slack of the smooth wall, and their distance is 1-Lipschitz), so that
+    /// no far proof at that reach can hold.
+    #[inline]
+    pub(crate) fn near(&self, p: &Vec3, reach: Real, cache: &WallCache) -> bool {
+        // NaN (no sample yet) compares false.
+        cache.smooth_distance + (p - cache.smooth_at).norm() < reach
+    }
+
+    /// The bound on |δ_smooth − δ_facets| at `p` \[m\] right after a query there with the same
+    /// cache: over the vertices blended at `p`, max |eᵀKe| (their stated ½ max |eᵀKe| from the
+    /// surface the mesh samples, `docs/meshes.md`, plus the facets' linear interpolation of
+    /// it, at most ⅙ max |eᵀKe|); 0 where no vertex is blended (the facets answered);
+    /// infinite when the cache does not hold `p`'s lists.
+    pub fn facet_error(&self, p: &Vec3, cache: &WallCache) -> Real {
+        if self.needs_list(p, cache) {
+            return Real::INFINITY;
+        }
+        if cache.smooth.is_empty() {
+            return 0.0;
+        }
+        let moved = (p - cache.hot_anchor).norm_squared();
+        if !(moved <= self.short * self.short) {
+            return Real::INFINITY;
+        }
+        let mut out: Real = 0.0;
+        for &i in &cache.hot {
+            let x = &self.vertices[i as usize];
+            let d = p - x.v;
+            let h = x.n.dot(&d);
+            let s = d - x.n * h;
+            if h.abs() < x.reach && s.dot(&(x.m * s)) < 1.0 {
+                out = out.max(x.bd);
+            }
+        }
+        out
+    }
+
     /// How much farther than a caller's reach the facets must prove the wall before they
     /// answer for the smooth wall (far samples): above the smooth wall's distance from the
     /// facets on any mesh the band is used with (½κh² ≤ 0.4 × band) \[m\].
     #[inline]
     pub fn slack(&self) -> Real {
-        0.4 * self.band
+        self.slack
+    }
+
+    /// Narrows the band to `band` \[m\] (below the current one) for callers that need the
+    /// wall only near it, keeping the slack of far proofs. The field is unchanged wherever
+    /// every vertex blended there predicts |fᵢ| ≤ 1.2 × `band` (full window weight in both);
+    /// the supports' BVH gets thinner boxes, so that rebuilding a list costs less.
+    pub(crate) fn narrow(&mut self, band: Real) {
+        if band < self.band {
+            let slack = self.slack;
+            self.set_band(band);
+            self.slack = slack.max(self.slack);
+        }
     }
 
     /// The blended distance f \[m\] and its gradient ∇f \[-\] over the vertices `list`.
@@ -325,11 +399,35 @@ impl SmoothWall {
         Some((f, (swg + sfdw - sdw * f) / sw))
     }
 
+    /// Filters the short list at `p` (within `margin` of the list's anchor) from the cached
+    /// list: every vertex whose support comes within `short` of `p`, by the bound of
+    /// [`collect`](Self::collect). A query within `short` of `p` (and within `margin` of the
+    /// list's anchor) has every vertex of positive weight in it, in the list's order, so that
+    /// its blend is the full list's, bit for bit.
+    #[inline(never)]
+    fn filter(&self, p: &Vec3, cache: &mut WallCache) {
+        cache.hot.clear();
+        cache.hot_anchor = *p;
+        let m = self.short;
+        for &i in &cache.smooth {
+            let x = &self.vertices[i as usize];
+            let d = p - x.v;
+            let h = x.n.dot(&d);
+            let s = d - x.n * h;
+            let grow = 1.0 + m / x.minor.max(Real::MIN_POSITIVE);
+            if h.abs() < x.reach + m && s.dot(&(x.m * s)) < grow * grow {
+                cache.hot.push(i);
+            }
+        }
+    }
+
     /// Rebuilds the cached list at `p`: every vertex whose support comes within `margin`.
     #[cold]
     fn collect(&self, p: &Vec3, cache: &mut WallCache) {
         cache.smooth.clear();
         cache.smooth_anchor = *p;
+        // The short list was filtered from the old list.
+        cache.hot_anchor = Vec3::repeat(Real::NAN);
         let Some(bvh) = &self.bvh else {
             return;
         };

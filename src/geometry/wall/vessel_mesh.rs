@@ -199,6 +199,14 @@ impl VesselMesh {
         }
     }
 
+    /// Narrows the smooth wall's band to `band` \[m\] (`SmoothWall::narrow`), if it has one
+    /// and the band is wider: for callers that need the wall only within `band`.
+    pub fn narrow_smooth(&mut self, band: Real) {
+        if let Some(s) = &mut self.smooth {
+            Arc::make_mut(s).narrow(band);
+        }
+    }
+
     /// Drops the smooth wall: the exact facets answer every query.
     pub fn set_facets(&mut self) {
         self.smooth = None;
@@ -642,7 +650,8 @@ impl Wall for VesselMesh {
             // last exact distance) may prove the wall beyond the caller's reach plus the
             // smooth wall's largest distance from the facets: a far sample, as on the facet
             // wall.
-            if smooth.needs_list(p, cache) {
+            // (Not when the last smooth sample proves the wall near: no far proof can hold.)
+            if smooth.needs_list(p, cache) && !smooth.near(p, reach, cache) {
                 let f = self.query_facets_within(p, reach + smooth.slack(), cache);
                 if f.far {
                     return f;
