@@ -504,3 +504,40 @@ fn mesh_check_reports_both_wall_models_against_the_analytic_cylinder() {
     );
     assert_eq!(stray.status.code(), Some(2));
 }
+
+#[test]
+fn smooth_wall_answers_do_not_depend_on_the_cache_history() {
+    // The per-robot lists (`geometry::wall::smooth`: the vertex list within `margin` of where
+    // it was collected, and the short list filtered from it) only skip vertices of zero
+    // weight, and the blend sums the rest in index order: a query through a cache carried
+    // along a path (lists built elsewhere, reused) must give the same sample, bit for bit,
+    // as a query through a fresh cache (lists built at the point itself). The path slides
+    // along the floor of meshes/bifurcation.stl's daughter at the rest height of the paper's
+    // robot (r = 250 µm, Table I) in 2 µm steps, over many facets, and climbs off the wall.
+    let mut mesh = VesselMesh::load(Path::new(&repo_mesh("bifurcation.stl")), Units::M).unwrap();
+    mesh.set_smooth(BAND);
+    let smooth = mesh.smooth().unwrap();
+    let (a, rd, zc): (f64, f64, f64) = (35f64.to_radians(), 1.5e-3 / 2f64.cbrt(), 1.5e-3);
+    let dir = Vec3::new(a.cos(), a.sin(), 0.0);
+    let start = Vec3::new(12e-3, 0.0, zc) + dir * 1e-3;
+    let mut carried = WallCache::default();
+    let (mut checked, mut facets_cache) = (0, WallCache::default());
+    for k in 0..3000 {
+        let along = start + dir * (2e-6 * k as f64);
+        // The floor below the daughter's centerline, then 250 µm above it, rising to 0.6 mm.
+        let floor = mesh.query_facets(&(along - Vec3::z() * (0.7 * rd)), &mut facets_cache);
+        let h = 250e-6
+            + if k > 2000 {
+                0.35e-3 * (k - 2000) as f64 / 1000.0
+            } else {
+                0.0
+            };
+        let p = floor.closest + floor.normal * h;
+        let fresh = smooth.query(&p, &mut WallCache::default());
+        let moving = smooth.query(&p, &mut carried);
+        assert_eq!(fresh, moving, "at step {k}, {p:?}");
+        checked += fresh.is_some() as usize;
+    }
+    // Not vacuous: the smooth wall answered along the path.
+    assert!(checked > 2500, "{checked}");
+}

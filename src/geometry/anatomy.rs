@@ -192,7 +192,7 @@ impl Anatomy {
 
     /// The bound on the distance between the wall model's answer at `p` and the exact
     /// wall's \[m\], right after a [`Wall::query_within`] at `p` with the same cache: the
-    /// smooth wall's [`SmoothWall::facet_error`](crate::geometry::SmoothWall::facet_error);
+    /// smooth wall's [`SmoothWall::facet_error`](crate::geometry::wall::SmoothWall::facet_error);
     /// 0 for the facets and the analytic tube (exact).
     pub fn model_error(&self, p: &Vec3, cache: &WallCache) -> Real {
         match self {

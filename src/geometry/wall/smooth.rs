@@ -322,7 +322,7 @@ impl SmoothWall {
             return 0.0;
         }
         let moved = (p - cache.hot_anchor).norm_squared();
-        if !(moved <= self.short * self.short) {
+        if moved.is_nan() || moved > self.short * self.short {
             return Real::INFINITY;
         }
         let mut out: Real = 0.0;
