@@ -1,6 +1,6 @@
 //! One coil: its field model (a loop of known geometry or calibrated sources) and its limits.
 
-use crate::actuation::{CurrentLoop, Field, PointDipole};
+use crate::actuation::{CurrentLoop, Field, PointDipole, SymField};
 use crate::math::{Real, Vec3};
 
 /// How a coil's field is modelled.
@@ -29,12 +29,18 @@ impl Coil {
     /// B \[T/A\] and its gradient \[T/(m·A)\] at `p` \[m\] per ampere of this coil's current.
     #[inline]
     pub fn field_per_ampere(&self, p: &Vec3) -> Field {
+        self.unit_sym(p).field()
+    }
+
+    /// [`Coil::field_per_ampere`] with the gradient's six independent entries.
+    #[inline]
+    pub fn unit_sym(&self, p: &Vec3) -> SymField {
         match &self.model {
-            CoilModel::Loop(l) => l.field_per_ampere(p),
+            CoilModel::Loop(l) => l.unit_sym(p),
             CoilModel::Sources(s) => {
-                let mut f = Field::zero();
+                let mut f = SymField::default();
                 for d in s {
-                    f.add_scaled(&d.field_per_ampere(p), 1.0);
+                    f.add_scaled(&d.unit_sym(p), 1.0);
                 }
                 f
             }

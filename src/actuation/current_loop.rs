@@ -16,8 +16,8 @@
 //! axis needs no special case; far away λ → 0 and the series of [`LoopIntegrals`] is exact.
 //! The only singularity is the wire itself (λ = 1).
 
-use crate::actuation::{Field, LoopIntegrals, MU_0};
-use crate::math::{Mat3, Real, Vec3};
+use crate::actuation::{Field, LoopIntegrals, MU_0, SymField};
+use crate::math::{Real, Vec3};
 
 /// A circular loop of `turns` turns: the geometry of a coil of known shape.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -44,38 +44,115 @@ impl CurrentLoop {
     /// assert!((f.b.z - MU_0 / 0.1).abs() < 1e-20 && f.b.x == 0.0);
     /// ```
     pub fn field_per_ampere(&self, p: &Vec3) -> Field {
-        let (a, n) = (self.radius, &self.axis);
+        self.unit_sym(p).field()
+    }
+
+    /// [`CurrentLoop::field_per_ampere`] with the gradient's six independent entries: the
+    /// loop's frame quantities combined straight into them, g = q 1 + (∂B_z/∂z − q) n nᵀ
+    /// + w (ρ nᵀ + n ρᵀ) + κ ρ ρᵀ (ρ the position's part across the axis, q = B_ρ/ρ,
+    /// w = (∂B_z/∂ρ)/ρ, κ = (∂B_ρ/∂ρ − B_ρ/ρ)/ρ²), with no 3 × 3 matrix products.
+    #[inline]
+    pub fn unit_sym(&self, p: &Vec3) -> SymField {
+        let n = &self.axis;
         let d = p - self.centre;
-        let z = d.dot(n);
-        let rho_v = d - n * z;
-        let rho2 = rho_v.norm_squared();
-        let s = a * a + rho2 + z * z;
-        let rho = rho2.sqrt();
-        let j = LoopIntegrals::at(2.0 * a * rho / s);
-        let c = 0.5 * MU_0 * self.turns * a;
-        let s52 = 1.0 / (s * s * s.sqrt());
-        let s32 = s52 * s;
-        // B_ρ/ρ, B_z, ∂B_z/∂z and ∂B_z/∂ρ / ρ.
-        let q = c * z * 2.0 * a * s52 * j.l3;
-        let bz = c * a * s32 * (j.j30 - 2.0 * rho2 * j.l3 / s);
-        let bz_z = -3.0 * c * z * a * s52 * (j.j50 - 2.0 * rho2 * j.l5 / s);
-        let w =
-            -c * a * s52 * (2.0 * j.l3 + 3.0 * (j.j50 + j.j52 - 2.0 * (a * a + rho2) * j.l5 / s));
-        let b = rho_v * q + n * bz;
-        let nn = n * n.transpose();
-        let mut g = (Mat3::identity() - nn) * q + nn * bz_z;
-        // ∂B_z/∂ρ (ρ̂ nᵀ + n ρ̂ᵀ), with ρ̂ ∂B_z/∂ρ = w ρ_v.
-        let cross = rho_v * w * n.transpose();
-        g += cross + cross.transpose();
-        // (∂B_ρ/∂ρ − B_ρ/ρ) ρ̂ρ̂ᵀ: O(ρ²), dropped within rounding of the axis.
-        if rho > 1e-12 * a {
-            g += rho_v * rho_v.transpose() * ((-2.0 * q - bz_z) / rho2);
+        // A loop facing along a coordinate axis (the six-coil preset's): its frame is that
+        // axis and the two others, and half the products below are zero.
+        for k in 0..3 {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            if n[i] == 0.0 && n[j] == 0.0 {
+                return self.aligned(k, n[k], &d);
+            }
         }
-        Field { b, g }
+        let z = d.dot(n);
+        let r = d - n * z;
+        let f = self.frame(r.norm_squared(), z);
+        let t = f.bz_z - f.q;
+        let (tn, wn, kr) = (n * t, n * f.w, r * f.kappa);
+        let g = |i: usize, j: usize| tn[i] * n[j] + wn[i] * r[j] + wn[j] * r[i] + kr[i] * r[j];
+        let q = f.q;
+        SymField {
+            b: [
+                r.x * q + n.x * f.bz,
+                r.y * q + n.y * f.bz,
+                r.z * q + n.z * f.bz,
+            ],
+            g: [
+                q + g(0, 0),
+                q + g(1, 1),
+                q + g(2, 2),
+                g(0, 1),
+                g(0, 2),
+                g(1, 2),
+            ],
+        }
+    }
+
+    /// [`CurrentLoop::unit_sym`] of a loop whose axis is `sign` (±1) times the coordinate
+    /// axis `k`, `d` the point's offset from the centre \[m\]: ρ has no k component, so
+    /// g_kk = ∂B_z/∂z, g_ki = ±w ρ_i and g_ij = q δ_ij + κ ρ_i ρ_j across the axis.
+    #[inline(always)]
+    fn aligned(&self, k: usize, sign: Real, d: &Vec3) -> SymField {
+        /// The index of g_ij among the six entries (xx, yy, zz, xy, xz, yz).
+        const AT: [[usize; 3]; 3] = [[0, 3, 4], [3, 1, 5], [4, 5, 2]];
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let (ri, rj) = (d[i], d[j]);
+        let f = self.frame(ri * ri + rj * rj, sign * d[k]);
+        let mut out = SymField::default();
+        out.b[k] = sign * f.bz;
+        out.b[i] = f.q * ri;
+        out.b[j] = f.q * rj;
+        let sw = sign * f.w;
+        out.g[k] = f.bz_z;
+        out.g[AT[k][i]] = sw * ri;
+        out.g[AT[k][j]] = sw * rj;
+        out.g[i] = f.q + f.kappa * ri * ri;
+        out.g[j] = f.q + f.kappa * rj * rj;
+        out.g[AT[i][j]] = f.kappa * ri * rj;
+        out
+    }
+
+    /// The field in the loop's frame at ρ² \[m²\] and z \[m\] (per ampere).
+    #[inline(always)]
+    fn frame(&self, rho2: Real, z: Real) -> Frame {
+        let a = self.radius;
+        let s = a * a + rho2 + z * z;
+        let inv_s = 1.0 / s;
+        let rho = rho2.sqrt();
+        let j = LoopIntegrals::at(2.0 * a * rho * inv_s);
+        let ca = 0.5 * MU_0 * self.turns * a * a;
+        let cs52 = ca * (inv_s * inv_s * inv_s.sqrt());
+        let q = 2.0 * cs52 * z * j.l3;
+        let bz_z = -3.0 * cs52 * z * (j.j50 - 2.0 * rho2 * j.l5 * inv_s);
+        Frame {
+            q,
+            bz: cs52 * s * (j.j30 - 2.0 * rho2 * j.l3 * inv_s),
+            bz_z,
+            w: -cs52 * (2.0 * j.l3 + 3.0 * (j.j50 + j.j52 - 2.0 * (a * a + rho2) * j.l5 * inv_s)),
+            // (∂B_ρ/∂ρ − B_ρ/ρ) ρ̂ρ̂ᵀ: O(ρ²), dropped within rounding of the axis.
+            kappa: if rho > 1e-12 * a {
+                (-2.0 * q - bz_z) / rho2
+            } else {
+                0.0
+            },
+        }
     }
 
     /// The loop's dipole moment per ampere, N π a² n \[A·m²/A\] (its far field).
     pub fn moment_per_ampere(&self) -> Vec3 {
         self.axis * (self.turns * std::f64::consts::PI * self.radius * self.radius)
     }
+}
+
+/// A loop's field in its own frame (per ampere).
+struct Frame {
+    /// B_ρ/ρ \[T/(m·A)\].
+    q: Real,
+    /// B_z \[T/A\].
+    bz: Real,
+    /// ∂B_z/∂z \[T/(m·A)\].
+    bz_z: Real,
+    /// (∂B_z/∂ρ)/ρ \[T/(m²·A)\].
+    w: Real,
+    /// (∂B_ρ/∂ρ − B_ρ/ρ)/ρ² \[T/(m³·A)\].
+    kappa: Real,
 }

@@ -7,8 +7,8 @@
 //! (Petruska, Edelmann & Nelson 2017, "Model-based calibration for magnetic manipulation",
 //! IEEE Trans. Magn. 53(7); the ETH MPEM).
 
-use crate::actuation::{Field, MU_0};
-use crate::math::{Mat3, Vec3};
+use crate::actuation::{Field, MU_0, SymField};
+use crate::math::Vec3;
 
 /// A point dipole whose moment is proportional to its coil's current.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,6 +31,12 @@ impl PointDipole {
     /// assert!((f.b.z - MU_0 / (2.0 * std::f64::consts::PI * 1e-3)).abs() < 1e-18);
     /// ```
     pub fn field_per_ampere(&self, p: &Vec3) -> Field {
+        self.unit_sym(p).field()
+    }
+
+    /// [`PointDipole::field_per_ampere`] with the gradient's six independent entries.
+    #[inline]
+    pub fn unit_sym(&self, p: &Vec3) -> SymField {
         let m = &self.moment_per_ampere;
         let r = p - self.position;
         let r2 = r.norm_squared();
@@ -39,9 +45,18 @@ impl PointDipole {
         let mr = m.dot(&r);
         let b = (r * (3.0 * mr / r2) - m) * k;
         let k5 = 3.0 * k / r2;
-        let g = (m * r.transpose() + r * m.transpose() + Mat3::identity() * mr
-            - r * r.transpose() * (5.0 * mr / r2))
-            * k5;
-        Field { b, g }
+        let c = 5.0 * mr / r2;
+        let g = |i: usize, j: usize| (m[i] * r[j] + r[i] * m[j] - r[i] * r[j] * c) * k5;
+        SymField {
+            b: [b.x, b.y, b.z],
+            g: [
+                g(0, 0) + mr * k5,
+                g(1, 1) + mr * k5,
+                g(2, 2) + mr * k5,
+                g(0, 1),
+                g(0, 2),
+                g(1, 2),
+            ],
+        }
     }
 }

@@ -51,3 +51,56 @@ impl Field {
         }
     }
 }
+
+/// B and the six independent entries of its symmetric gradient at one point: what the coil
+/// modes sum over the coils (a source's gradient is symmetric in a current-free region, so
+/// half the matrix carries it all).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SymField {
+    /// Flux density B \[T\] (per ampere: \[T/A\]).
+    pub b: [Real; 3],
+    /// ∂B_i/∂x_j \[T/m\] (per ampere: \[T/(m·A)\]) as (xx, yy, zz, xy, xz, yz).
+    pub g: [Real; 6],
+}
+
+impl SymField {
+    /// `self + k · other`.
+    #[inline(always)]
+    pub fn add_scaled(&mut self, other: &SymField, k: Real) {
+        for (s, o) in self.b.iter_mut().zip(&other.b) {
+            *s += o * k;
+        }
+        for (s, o) in self.g.iter_mut().zip(&other.g) {
+            *s += o * k;
+        }
+    }
+
+    /// As a [`Field`] (the gradient filled symmetrically).
+    #[inline(always)]
+    pub fn field(&self) -> Field {
+        let g = &self.g;
+        Field {
+            b: Vec3::new(self.b[0], self.b[1], self.b[2]),
+            g: Mat3::new(g[0], g[3], g[4], g[3], g[1], g[5], g[4], g[5], g[2]),
+        }
+    }
+}
+
+impl From<&Field> for SymField {
+    /// The upper triangle of `f`'s gradient (the lower one is its mirror).
+    #[inline(always)]
+    fn from(f: &Field) -> Self {
+        let g = &f.g;
+        Self {
+            b: [f.b.x, f.b.y, f.b.z],
+            g: [
+                g[(0, 0)],
+                g[(1, 1)],
+                g[(2, 2)],
+                g[(0, 1)],
+                g[(0, 2)],
+                g[(1, 2)],
+            ],
+        }
+    }
+}

@@ -50,6 +50,7 @@ impl LoopIntegrals {
     /// let j = LoopIntegrals::at(0.0);
     /// assert_eq!((j.j30, j.l3, j.j50, j.l5, j.j52), (1.0, 0.75, 1.0, 1.25, 0.5));
     /// ```
+    #[inline]
     pub fn at(lambda: Real) -> Self {
         if lambda <= SERIES_LIMIT {
             series(lambda)
@@ -103,46 +104,66 @@ const J50: [f64; TERMS] = series_table(2.5, false, false);
 const L5: [f64; TERMS] = series_table(2.5, true, false);
 const J52: [f64; TERMS] = series_table(2.5, false, true);
 
-/// Σ_k table\[k\] μ^k by Horner's rule.
+/// Σ_{k<N} table\[k\] μ^k by Horner's rule.
 #[inline(always)]
-fn horner(table: &[f64; TERMS], mu: Real) -> Real {
-    table.iter().rev().fold(0.0, |acc, c| acc * mu + c)
+fn horner<const N: usize>(table: &[f64; TERMS], mu: Real) -> Real {
+    table[..N].iter().rev().fold(0.0, |acc, c| acc * mu + c)
 }
 
-/// The binomial series of every integral (λ ≤ [`SERIES_LIMIT`]).
-#[inline]
-fn series(lambda: Real) -> LoopIntegrals {
-    let mu = lambda * lambda;
+/// The first `N` terms of every series at μ = λ².
+#[inline(always)]
+fn series_terms<const N: usize>(mu: Real) -> LoopIntegrals {
     LoopIntegrals {
-        j30: horner(&J30, mu),
-        l3: horner(&L3, mu),
-        j50: horner(&J50, mu),
-        l5: horner(&L5, mu),
-        j52: horner(&J52, mu),
+        j30: horner::<N>(&J30, mu),
+        l3: horner::<N>(&L3, mu),
+        j50: horner::<N>(&J50, mu),
+        l5: horner::<N>(&L5, mu),
+        j52: horner::<N>(&J52, mu),
     }
 }
 
-/// The integrals from K(m) and E(m) (λ > [`SERIES_LIMIT`]).
+/// The binomial series of every integral (λ ≤ [`SERIES_LIMIT`]), with as many terms as its
+/// tail needs to stay below rounding: after N terms it is at most 1.3e-18 of the first term
+/// for N = 5 up to μ = 1e-4, N = 8 up to μ = 4e-3 and N = 12 up to μ = 0.0225 (the five
+/// tables' tails summed at those μ).
+#[inline]
+fn series(lambda: Real) -> LoopIntegrals {
+    let mu = lambda * lambda;
+    if mu <= 1e-4 {
+        series_terms::<5>(mu)
+    } else if mu <= 4e-3 {
+        series_terms::<8>(mu)
+    } else {
+        series_terms::<TERMS>(mu)
+    }
+}
+
+/// The integrals from K(m) and E(m) (λ > [`SERIES_LIMIT`]): three divisions, by 1 + λ,
+/// 1 − λ and λ (m = 2λ/(1 + λ), 1 − m = (1 − λ)/(1 + λ)).
+#[inline]
 fn elliptic(lambda: Real) -> LoopIntegrals {
-    let m = 2.0 * lambda / (1.0 + lambda);
-    let mc = 1.0 - m;
+    let inv_q = 1.0 / (1.0 + lambda);
+    let inv_l = 1.0 / lambda;
+    let m = 2.0 * lambda * inv_q;
+    let mc = (1.0 - lambda) * inv_q;
+    let inv_mc = (1.0 + lambda) / (1.0 - lambda);
+    let inv_m = 0.5 * (1.0 + lambda) * inv_l;
     // The crate refuses only m > 1 or NaN; λ < 1 keeps m < 1.
     let (k, e) = ellip::ellipke(m).unwrap_or((Real::NAN, Real::NAN));
     // A(ν, q) = ∫₀^{π/2} sin^{2q}θ (1 − m sin²θ)^{−ν} dθ.
     let a10 = k;
-    let a30 = e / mc;
-    let a50 = (2.0 * (2.0 - m) * e - mc * k) / (3.0 * mc * mc);
-    let a31 = (a30 - a10) / m;
-    let a51 = (a50 - a30) / m;
-    let a52 = (a51 - a31) / m;
-    let q = 1.0 + lambda;
-    let s3 = FRAC_2_PI / (q * q.sqrt());
-    let s5 = s3 / q;
+    let a30 = e * inv_mc;
+    let a50 = (2.0 * (2.0 - m) * e - mc * k) * (inv_mc * inv_mc) * (1.0 / 3.0);
+    let a31 = (a30 - a10) * inv_m;
+    let a51 = (a50 - a30) * inv_m;
+    let a52 = (a51 - a31) * inv_m;
+    let s3 = FRAC_2_PI * inv_q * inv_q.sqrt();
+    let s5 = s3 * inv_q;
     LoopIntegrals {
         j30: s3 * a30,
-        l3: s3 * (2.0 * a31 - a30) / lambda,
+        l3: s3 * (2.0 * a31 - a30) * inv_l,
         j50: s5 * a50,
-        l5: s5 * (2.0 * a51 - a50) / lambda,
+        l5: s5 * (2.0 * a51 - a50) * inv_l,
         j52: s5 * (4.0 * a52 - 4.0 * a51 + a50),
     }
 }

@@ -31,7 +31,7 @@ pub use current_loop::CurrentLoop;
 pub use currents::Currents;
 pub use dipole::PointDipole;
 pub use drive::{CoilDrive, DriveMode};
-pub use field::{Field, MU_0};
+pub use field::{Field, MU_0, SymField};
 pub use gradient::{GradientCoils, saturate, saturate_magnitude};
 pub use loop_integrals::{LoopIntegrals, SERIES_LIMIT};
 pub use reach::{Reach, max_gradient_at};

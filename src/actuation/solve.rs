@@ -49,22 +49,52 @@ fn svd_parts(m: DMatrix<Real>) -> Option<(DMatrix<Real>, DVector<Real>, DMatrix<
     Some((u, sigma, v_t))
 }
 
-/// Σ_i σ_i/(σ_i² + μ) (u_iᵀ r) v_i (μ = 0: the minimum-norm least-squares solution).
-fn damped(
-    u: &DMatrix<Real>,
-    sigma: &DVector<Real>,
-    v_t: &DMatrix<Real>,
-    r: &DVector<Real>,
-    mu: Real,
-) -> DVector<Real> {
-    let c = u.transpose() * r;
-    let mut x = DVector::zeros(v_t.ncols());
-    for (s, (&sv, &ci)) in sigma.iter().zip(c.iter()).enumerate() {
-        if sv > 0.0 {
-            x += v_t.row(s).transpose() * (sv / (sv * sv + mu) * ci);
+/// The damped least-squares solutions y(μ) = Σ_i σ_i/(σ_i² + μ) (u_iᵀ r) v_i of one right-hand
+/// side r (μ = 0: the minimum-norm least-squares solution), with u_iᵀ r computed once: the
+/// bisections below evaluate it some hundred times per solve.
+struct Damped {
+    /// σ_i (zero: dropped).
+    sigma: Vec<Real>,
+    /// u_iᵀ r.
+    c: Vec<Real>,
+    /// vᵀ, one row per σ_i.
+    v_t: DMatrix<Real>,
+}
+
+impl Damped {
+    fn new(
+        u: &DMatrix<Real>,
+        sigma: &DVector<Real>,
+        v_t: DMatrix<Real>,
+        r: &DVector<Real>,
+    ) -> Self {
+        let c = u.transpose() * r;
+        Self {
+            sigma: sigma.iter().copied().collect(),
+            c: c.iter().copied().collect(),
+            v_t,
         }
     }
-    x
+
+    /// y(μ) into `out` (its length the number of unknowns).
+    fn at_into(&self, mu: Real, out: &mut [Real]) {
+        out.iter_mut().for_each(|x| *x = 0.0);
+        for (s, (&sv, &ci)) in self.sigma.iter().zip(&self.c).enumerate() {
+            if sv > 0.0 {
+                let k = sv / (sv * sv + mu) * ci;
+                for (x, v) in out.iter_mut().zip(self.v_t.row(s).iter()) {
+                    *x += v * k;
+                }
+            }
+        }
+    }
+
+    /// y(μ).
+    fn at(&self, mu: Real) -> DVector<Real> {
+        let mut y = DVector::zeros(self.v_t.ncols());
+        self.at_into(mu, y.as_mut_slice());
+        y
+    }
 }
 
 /// The currents \[A\] for the field `b` \[T\] (non-zero) and the gradient along it `g` \[T/m\]
@@ -74,7 +104,8 @@ pub fn solve_currents(system: &CoilSystem, unit: &[Field], b: &Vec3, g: &Vec3) -
     let dir = b / b.norm();
     let limit: Vec<Real> = system.coils.iter().map(|c| c.max_current).collect();
     let a_b = DMatrix::from_fn(3, n, |r, k| unit[k].b[r] * limit[k]);
-    let a_g = DMatrix::from_fn(3, n, |r, k| (unit[k].g.transpose() * dir)[r] * limit[k]);
+    let along: Vec<Vec3> = unit.iter().map(|u| u.g.transpose() * dir).collect();
+    let a_g = DMatrix::from_fn(3, n, |r, k| along[k][r] * limit[k]);
     let to_currents = |x: &DVector<Real>| {
         let mut out = Currents::zeros(n);
         for (k, i) in out.as_mut_slice().iter_mut().enumerate() {
@@ -87,13 +118,13 @@ pub fn solve_currents(system: &CoilSystem, unit: &[Field], b: &Vec3, g: &Vec3) -
     let Some((ub, sb, vb)) = svd_parts(a_b.clone()) else {
         return Currents::zeros(n);
     };
-    let x_b = damped(
+    let x_b = Damped::new(
         &ub,
         &sb,
-        &vb,
+        vb.clone(),
         &DVector::from_column_slice(b.as_slice()),
-        0.0,
-    );
+    )
+    .at(0.0);
     let mut field_only = to_currents(&x_b);
     if !within(&field_only) {
         let k = system.headroom(field_only.as_slice());
@@ -113,12 +144,21 @@ pub fn solve_currents(system: &CoilSystem, unit: &[Field], b: &Vec3, g: &Vec3) -
     let Some((u, sigma, v_t)) = svd_parts(m.clone()) else {
         return field_only;
     };
-    let at = |mu: Real| to_currents(&(&x_b + damped(&u, &sigma, &v_t, &r, mu)));
-    let y0 = damped(&u, &sigma, &v_t, &r, 0.0);
+    let damped = Damped::new(&u, &sigma, v_t, &r);
+    let y0 = damped.at(0.0);
     let exact = to_currents(&(&x_b + &y0));
     if within(&exact) {
         return exact;
     }
+    // x_b + k y (y = y(μ) or y0, the scratch `y`) as currents, without allocating.
+    let mut y = vec![0.0; n];
+    let currents_of = |y: &[Real], k: Real| {
+        let mut out = Currents::zeros(n);
+        for (j, i) in out.as_mut_slice().iter_mut().enumerate() {
+            *i = (x_b[j] + y[j] * k) * limit[j];
+        }
+        out
+    };
     // The residual of the gradient rows for the currents `c`.
     let residual = |c: &Currents| {
         let x = DVector::from_fn(n, |k, _| c.as_slice()[k] / limit[k]);
@@ -129,7 +169,7 @@ pub fn solve_currents(system: &CoilSystem, unit: &[Field], b: &Vec3, g: &Vec3) -
     let (mut k_lo, mut k_hi) = (0.0, 1.0);
     for _ in 0..BISECTIONS {
         let mid = 0.5 * (k_lo + k_hi);
-        if within(&to_currents(&(&x_b + &y0 * mid))) {
+        if within(&currents_of(y0.as_slice(), mid)) {
             k_lo = mid;
         } else {
             k_hi = mid;
@@ -145,13 +185,14 @@ pub fn solve_currents(system: &CoilSystem, unit: &[Field], b: &Vec3, g: &Vec3) -
     let (mut lo, mut hi) = ((s2 * 1e-16).ln(), (s2 * 1e16).ln());
     for _ in 0..BISECTIONS {
         let mid = 0.5 * (lo + hi);
-        if within(&at(mid.exp())) {
+        damped.at_into(mid.exp(), &mut y);
+        if within(&currents_of(&y, 1.0)) {
             hi = mid;
         } else {
             lo = mid;
         }
     }
-    let mut best = at(hi.exp());
+    let mut best = to_currents(&(&x_b + damped.at(hi.exp())));
     // Rounding at the bracket's feasible end: never above a limit.
     system.limit(best.as_mut_slice());
     // The better of the damped and the scaled currents.

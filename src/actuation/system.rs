@@ -4,7 +4,7 @@
 //! al. 2010, "OctoMag", IEEE Trans. Robot. 26(6), eq. 6–7): the field is the sum of each
 //! coil's field per ampere times its current.
 
-use crate::actuation::{Coil, Field};
+use crate::actuation::{Coil, Field, SymField};
 use crate::math::{Real, Vec3};
 
 /// Most coils a system may have (the action's fixed-size current vector).
@@ -34,25 +34,25 @@ impl CoilSystem {
     /// assert!(f.b.z < 0.0 && f.b.x.abs() < 1e-18);
     /// ```
     pub fn field(&self, p: &Vec3, currents: &[Real]) -> Field {
-        let mut f = Field::zero();
+        let mut f = SymField::default();
         for (coil, &i) in self.coils.iter().zip(currents) {
             if i != 0.0 {
-                f.add_scaled(&coil.field_per_ampere(p), i);
+                f.add_scaled(&coil.unit_sym(p), i);
             }
         }
-        f
+        f.field()
     }
 
     /// The field of `currents` \[A\] from the coils' fields per ampere `unit` at a point: bit
     /// for bit [`CoilSystem::field`] there.
     pub fn combine(unit: &[Field], currents: &[Real]) -> Field {
-        let mut f = Field::zero();
+        let mut f = SymField::default();
         for (u, &i) in unit.iter().zip(currents) {
             if i != 0.0 {
-                f.add_scaled(u, i);
+                f.add_scaled(&SymField::from(u), i);
             }
         }
-        f
+        f.field()
     }
 
     /// Each coil's field per ampere at `p` \[m\]: the columns of 𝔄(p).
