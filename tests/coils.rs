@@ -576,3 +576,56 @@ fn the_coils_command_line() {
         "{err}"
     );
 }
+
+/// The extended dataset of a coil mode logs the magnetic torque m × B at the step's start,
+/// from the moment and field used: the moment of a soft-magnetic sphere is induced along B
+/// (Abbott et al. 2007: no shape anisotropy, no torque), so each row's torque is
+/// zero to within the rounding of a cross product, 1e-15 |m| |B|, with m = τ_m V χ_a B/μ0
+/// (χ_a = 3 for χ → ∞, below the 0.515 T saturation) from the row's own field columns.
+#[test]
+fn the_coil_modes_log_the_magnetic_torque() {
+    use crate::common::{run_in, tempdir};
+    let dir = tempdir();
+    let p = dir.path();
+    std::fs::write(
+        p.join("field.toml"),
+        format!(
+            "{}[controller]\nschedule = [[0.0, 0.05, -0.02, 0.01]]\n",
+            coil_spec("field")
+        ),
+    )
+    .unwrap();
+    let out = run_in(
+        p,
+        &["run", "--spec", "field.toml", "--extended", "--out", "r"],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(p.join("r/dataset.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let b = [col("bx_t"), col("by_t"), col("bz_t")];
+    let tau = [col("tau_m_x_nm"), col("tau_m_y_nm"), col("tau_m_z_nm")];
+    assert_eq!(tau[2], header.len() - 1, "the torque comes last");
+    // Table I: a = 250 µm, τ_m = 0.8; χ_a = 3.
+    let volume = 4.0 / 3.0 * std::f64::consts::PI * 250e-6_f64.powi(3);
+    let per_tesla = 0.8 * volume * 3.0 / MU_0;
+    let mut rows = 0;
+    for line in lines {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        let field = Vec3::new(v[b[0]], v[b[1]], v[b[2]]);
+        let torque = Vec3::new(v[tau[0]], v[tau[1]], v[tau[2]]);
+        assert!(field.norm() > 1e-3, "the field mode's 10 mT: {field:?}");
+        let m = field * per_tesla;
+        assert!(
+            torque.norm() <= 1e-15 * m.norm() * field.norm(),
+            "{torque:?} for B = {field:?}"
+        );
+        rows += 1;
+    }
+    assert!(rows > 10);
+}

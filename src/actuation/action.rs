@@ -12,6 +12,15 @@ pub enum Action {
     /// A gradient \[T/m\] already as applied (e.g. a recorded dataset's `grad_b*` columns):
     /// only saturated, no levitation added.
     Applied(Vec3),
+    /// A commanded gradient \[T/m\] (as [`Action::Commanded`]) with the direction of the field
+    /// the `field` mode makes at the robot (any length; zero: the spec's `field_direction`,
+    /// or along the gradient). The other modes ignore the direction.
+    Directed {
+        /// The gradient command (∇B_x, ∇B_y, ∇B_z) \[T/m\].
+        gradient: Vec3,
+        /// The field's direction \[-\] (normalised where used).
+        direction: Vec3,
+    },
     /// Coil currents \[A\] for a coil mode (`[actuation] mode = "currents"` or `"field"`),
     /// clamped to the coil system's limits.
     Currents(Currents),
@@ -22,6 +31,7 @@ impl Action {
     pub fn gradient(&self) -> Vec3 {
         match self {
             Action::Commanded(g) | Action::Applied(g) => *g,
+            Action::Directed { gradient, .. } => *gradient,
             Action::Currents(_) => Vec3::zeros(),
         }
     }

@@ -61,12 +61,13 @@ impl CoilDrive {
             }
         };
         let c = match (self.mode, action) {
-            (DriveMode::Field, Action::Commanded(_) | Action::Applied(_)) => {
-                let g = self.command(action);
-                let b = self.field_direction_for(&g) * self.field;
+            (DriveMode::Field, Action::Currents(_)) | (DriveMode::Currents, _) => {
+                self.currents_for(action, p)?
+            }
+            (DriveMode::Field, _) => {
+                let (b, g) = self.target(action)?;
                 solve_currents(&self.system, unit, &b, &g)
             }
-            _ => self.currents_for(action, p)?,
         };
         Ok((c, CoilSystem::combine(unit, c.as_slice())))
     }
@@ -74,9 +75,31 @@ impl CoilDrive {
     /// The gradient command of a gradient action \[T/m\] (levitation added if commanded).
     fn command(&self, action: &Action) -> Vec3 {
         match action {
-            Action::Commanded(g) => g + self.levitation,
+            Action::Commanded(g) | Action::Directed { gradient: g, .. } => g + self.levitation,
             a => a.gradient(),
         }
+    }
+
+    /// The `field` mode's target for a gradient action: the field B \[T\] and the gradient
+    /// along it \[T/m\] (the action's direction if it has a non-zero one), or what is wrong
+    /// with the direction.
+    fn target(&self, action: &Action) -> Result<(Vec3, Vec3), String> {
+        let g = self.command(action);
+        let dir = match action {
+            Action::Directed { direction: d, .. } => {
+                if !d.iter().all(|x| x.is_finite()) {
+                    return Err(format!("non-finite field direction {:?}", d.as_slice()));
+                }
+                let n = d.norm();
+                if n > 0.0 {
+                    d / n
+                } else {
+                    self.field_direction_for(&g)
+                }
+            }
+            _ => self.field_direction_for(&g),
+        };
+        Ok((dir * self.field, g))
     }
 
     /// The currents for `action` with the robot at `p` \[m\] (within the limits), or what is
@@ -99,8 +122,8 @@ impl CoilDrive {
                 "mode \"currents\" takes {n} coil currents as the action, not a gradient"
             )),
             (DriveMode::Field, a) => {
-                let g = self.command(a);
-                Ok(self.currents_for_target(p, &(self.field_direction_for(&g) * self.field), &g))
+                let (b, g) = self.target(a)?;
+                Ok(self.currents_for_target(p, &b, &g))
             }
         }
     }

@@ -63,7 +63,7 @@ impl GradientCoils {
     #[inline]
     pub fn apply(&self, action: &Action) -> Vec3 {
         let g = match action {
-            Action::Commanded(c) => c + self.levitation(),
+            Action::Commanded(c) | Action::Directed { gradient: c, .. } => c + self.levitation(),
             Action::Applied(g) => *g,
             // Currents mean nothing to the paper's uniform gradient (refused by `step`).
             Action::Currents(_) => return Vec3::zeros(),

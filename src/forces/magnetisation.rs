@@ -68,6 +68,25 @@ impl Magnetisation {
         }
     }
 
+    /// The magnetic torque τ = m(B) × B \[N·m\] in the field `b` \[T\]. The moment of this
+    /// law is induced along B at every instant, as in an isotropic soft-magnetic sphere,
+    /// which has no shape anisotropy and no remanence to turn it away from the field (Abbott
+    /// et al. 2007: the torque on a soft-magnetic body comes from its shape anisotropy, none
+    /// for a sphere): τ is zero up to the rounding of the cross product, and no torque acts
+    /// on the robot's rotation.
+    ///
+    /// ```
+    /// use endonav::forces::Magnetisation;
+    /// use endonav::math::Vec3;
+    /// let m = Magnetisation::new(6.545e-11, 0.8, 1.23e6, f64::INFINITY);
+    /// let b = Vec3::new(3e-3, -7e-3, 1e-2);
+    /// assert!(m.torque(&b).norm() <= 1e-15 * m.moment(&b).norm() * b.norm());
+    /// ```
+    #[inline]
+    pub fn torque(&self, b: &Vec3) -> Vec3 {
+        self.moment(b).cross(b)
+    }
+
     /// F = gᵀ m(B) \[N\] for the field and gradient `f` at the robot.
     #[inline]
     pub fn force(&self, f: &Field) -> Vec3 {

@@ -28,15 +28,17 @@ pub const OBSTACLE_EXTENDED_COLUMNS: &str = "f_obstacle_n,nearest_obstacle_m";
 
 /// The columns appended last (after the obstacle ones) in a coil mode: one current per coil,
 /// `i_<name>_a` \[A\], then the field at the robot at the step's start, `bx_t,by_t,bz_t,b_t`
-/// \[T\] (components and magnitude).
-pub const COIL_FIELD_COLUMNS: &str = "bx_t,by_t,bz_t,b_t";
+/// \[T\] (components and magnitude), and the magnetic torque m × B there from the moment and
+/// field used, `tau_m_x_nm,tau_m_y_nm,tau_m_z_nm` \[N·m\] (zero up to rounding: the moment
+/// is aligned with B, docs/coils.md).
+pub const COIL_FIELD_COLUMNS: &str = "bx_t,by_t,bz_t,b_t,tau_m_x_nm,tau_m_y_nm,tau_m_z_nm";
 
 /// Rows are collected in a buffer of about this many bytes before they are written.
 const CHUNK: usize = 1 << 20;
 
-/// Room kept for one more row past [`CHUNK`]: 56 columns (27, and up to 16 currents and the
-/// field, and the obstacles') of at most 24 bytes and a comma.
-const ROW_MAX: usize = 56 * 25;
+/// Room kept for one more row past [`CHUNK`]: 59 columns (27, and up to 16 currents, the
+/// field and the torque, and the obstacles') of at most 24 bytes and a comma.
+const ROW_MAX: usize = 59 * 25;
 
 /// Writes `dataset.csv` rows. Every float is printed in the shortest form that parses back to
 /// the same f64 (zmij), so the file is exact and byte-reproducible.
@@ -203,12 +205,14 @@ impl<W: Write> DatasetWriter<W> {
     }
 
     /// Appends the row of one step of a coil mode: the columns of [`DatasetWriter::record`],
-    /// then the `currents` \[A\] and the `field` \[T\] (when the writer has the coil columns).
+    /// then the `currents` \[A\], the `field` \[T\] and the magnetic `torque` \[N·m\] (when the
+    /// writer has the coil columns).
     pub fn record_coils(
         &mut self,
         o: &StepOutcome,
         currents: &[f64],
         field: &Vec3,
+        torque: &Vec3,
     ) -> io::Result<()> {
         self.fields(o);
         if self.coils {
@@ -216,6 +220,9 @@ impl<W: Write> DatasetWriter<W> {
                 self.num(i);
             }
             for x in [field.x, field.y, field.z, field.norm()] {
+                self.num(x);
+            }
+            for x in [torque.x, torque.y, torque.z] {
                 self.num(x);
             }
         }

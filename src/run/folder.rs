@@ -173,8 +173,9 @@ impl Observer for RunFolder {
     fn step(&mut self, sim: &Simulation, out: &StepOutcome) -> io::Result<()> {
         if self.dataset.has_coils() {
             let d = sim.data();
+            let torque = sim.model().laws().magnetisation.torque(&d.field);
             self.dataset
-                .record_coils(out, d.currents.as_slice(), &d.field)?;
+                .record_coils(out, d.currents.as_slice(), &d.field, &torque)?;
         } else {
             self.dataset.record(out)?;
         }
