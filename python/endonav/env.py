@@ -31,6 +31,14 @@ def currents_space(max_currents) -> spaces.Box:
     return spaces.Box(-high, high, dtype=np.float64)
 
 
+def field_space(max_gradient: float) -> spaces.Box:
+    """The action space of `[actuation] mode = "field"`: the commanded gradient within the coil
+    limit [T/m], then the direction of the field at the robot (any length, each component in
+    [-1, 1]; all zero: the spec's `field_direction`, or along the gradient)."""
+    high = np.array([max_gradient] * 3 + [1.0] * 3, dtype=np.float64)
+    return spaces.Box(-high, high, dtype=np.float64)
+
+
 def episode_seed(rng: np.random.Generator) -> int:
     """The simulator seed of an episode reset without an explicit seed."""
     return int(rng.integers(0, SEED_BOUND))
@@ -42,7 +50,9 @@ class VesselNavEnv(gym.Env):
     - action: commanded gradient [T/m], Box(±max_gradient, (3,)); the simulator adds the
       levitation gradient if `[actuation] levitation` is on and saturates each component at the
       coil limit (`[actuation] max_gradient`, 1 T/m by default); with `[actuation] mode =
-      "currents"` the coil currents [A], Box(±max_current per coil, (n,)) (`docs/coils.md`);
+      "currents"` the coil currents [A], Box(±max_current per coil, (n,)); with `mode = "field"`
+      the gradient, then the field's direction at the robot, Box(±max_gradient³ × ±1³, (6,))
+      (`docs/coils.md`);
     - observation: the vector of `endonav::task::Observation::vector` (see `OBSERVATION_NAMES` and
       `docs/python.md`), the same as the `.npz` export writes;
     - reward: eq. 26 (5000·Δd − 1e6·‖F_c‖, +5000 on reaching the target);
@@ -81,6 +91,8 @@ class VesselNavEnv(gym.Env):
         self.actuation_mode = self._sim.actuation_mode
         if self.actuation_mode == "currents":
             self.action_space = currents_space(self._sim.max_currents)
+        elif self.actuation_mode == "field":
+            self.action_space = field_space(self.max_gradient)
         else:
             self.action_space = action_space(self.max_gradient)
         self._obs = np.zeros(OBS_DIM)
@@ -122,6 +134,9 @@ class VesselNavEnv(gym.Env):
         if self.actuation_mode == "currents":
             a = np.asarray(action, dtype=np.float64).reshape(self.action_space.shape).tolist()
             out = self._sim.step_currents(a)
+        elif self.actuation_mode == "field":
+            a = np.asarray(action, dtype=np.float64).reshape(6).tolist()
+            out = self._sim.step_field(a[:3], a[3:])
         else:
             a = np.asarray(action, dtype=np.float64).reshape(3).tolist()
             out = self._sim.step(a)

@@ -172,6 +172,24 @@ impl Sim {
         Ok(step_tuple(sim, &out))
     }
 
+    /// One step with the commanded gradient \[T/m\] and the direction of the field the
+    /// `field` mode makes at the robot (`Action::Directed`; zero: the spec's): as `step`.
+    #[allow(clippy::type_complexity)]
+    fn step_field(
+        &mut self,
+        py: Python<'_>,
+        action: [f64; 3],
+        direction: [f64; 3],
+    ) -> PyResult<(Vec<f64>, f64, bool, bool, bool, f64, f64)> {
+        let a = Action::Directed {
+            gradient: Vec3::from(action),
+            direction: Vec3::from(direction),
+        };
+        let sim = &mut self.sim;
+        let out = py.detach(|| sim.step(a).copied()).map_err(step_error)?;
+        Ok(step_tuple(sim, &out))
+    }
+
     /// One step with coil currents \[A\] (`[actuation] mode = "currents"`): as `step`.
     #[allow(clippy::type_complexity)]
     fn step_currents(

@@ -85,3 +85,48 @@ def test_the_currents_mode_takes_one_current_per_coil():
     obs, *_ = env.step(np.full(6, 5.0))
     assert obs.shape == env.observation_space.shape
     assert env._sim.currents() == [5.0] * 6
+
+
+def six_coil_sources(currents):
+    """The shipped six-coil preset (docs/coils.md: 10 cm loops of 600 turns, 15 cm out on each
+    axis, each normal pointing into the workspace) as magpylib loops carrying `currents` [A]."""
+    # Rotations taking magpylib's loop normal (+z) to each coil's normal.
+    normals = [
+        Rotation.from_euler("y", -90, degrees=True),  # x+: normal −x
+        Rotation.from_euler("y", 90, degrees=True),  # x−: +x
+        Rotation.from_euler("x", 90, degrees=True),  # y+: −y
+        Rotation.from_euler("x", -90, degrees=True),  # y−: +y
+        Rotation.from_euler("x", 180, degrees=True),  # z+: −z
+        Rotation.identity(),  # z−: +z
+    ]
+    centres = 0.15 * np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=float)
+    return [
+        magpy.current.Circle(current=600 * i, diameter=0.2, position=c, orientation=r)
+        for i, c, r in zip(currents, centres, normals)
+    ]
+
+
+def test_the_field_mode_takes_the_gradient_and_the_field_direction():
+    from endonav import VesselNavEnv
+
+    origin = np.array([-0.075, 0.0, -0.0015])
+    spec = (
+        '[anatomy]\nlength = 0.15\n[actuation]\nmode = "field"\n'
+        "workspace_origin = [-0.075, 0.0, -0.0015]\n"
+        "[task]\nduration = 0.01\ntarget = [0.12, 0.0, 0.0015]\n"
+    )
+    env = VesselNavEnv(spec=spec)
+    assert env.action_space.shape == (6,)
+    np.testing.assert_array_equal(env.action_space.high, [1.0] * 6)
+    # `[actuation] field` = 10 mT along the commanded direction, whatever its length, at the
+    # robot's position at the step's start: the field of the solved currents there, from
+    # magpylib, is 0.01 T · d/|d| (the solve meets B within 1e-9, magpylib agrees within 1e-9).
+    # A zero direction falls back to the spec's rule: along the gradient command, +x here.
+    for direction, want in [([0.5, 0.0, -0.5], [1.0, 0.0, -1.0]), ([0.0, 0.0, 0.0], [1.0, 0.0, 0.0])]:
+        env.reset(seed=0)
+        start = np.array(env.state()["position"]) + origin
+        obs, *_ = env.step(np.array([0.05, 0.0, 0.0] + direction))
+        assert obs.shape == env.observation_space.shape
+        b = magpy.getB(six_coil_sources(env._sim.currents()), start, sumup=True)
+        want = 0.01 * np.array(want) / np.linalg.norm(want)
+        np.testing.assert_allclose(b, want, rtol=0, atol=1e-10)
