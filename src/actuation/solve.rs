@@ -97,6 +97,35 @@ impl Damped {
     }
 }
 
+/// The largest k ∈ \[0, 1\] for which the scaled currents x + k y (x within the limits; the
+/// current of coil j is L_j times its entry, L_j its limit) meet every coil's limit and the
+/// power limit.
+fn scale_within(system: &CoilSystem, x: &[Real], y: &[Real], limit: &[Real]) -> Real {
+    let mut k: Real = 1.0;
+    for (&xj, &yj) in x.iter().zip(y) {
+        if yj > 0.0 {
+            k = k.min((1.0 - xj) / yj);
+        } else if yj < 0.0 {
+            k = k.min((-1.0 - xj) / yj);
+        }
+    }
+    if let Some(pmax) = system.max_power {
+        // a k² + 2 b k + c ≤ P_max, c ≤ P_max at k = 0.
+        let (mut a, mut b, mut c) = (0.0, 0.0, 0.0);
+        for (j, coil) in system.coils.iter().enumerate() {
+            let w = coil.resistance * limit[j] * limit[j];
+            a += w * y[j] * y[j];
+            b += w * x[j] * y[j];
+            c += w * x[j] * x[j];
+        }
+        if a > 0.0 {
+            let root = (-b + (b * b - a * (c - pmax)).max(0.0).sqrt()) / a;
+            k = k.min(root);
+        }
+    }
+    k.max(0.0)
+}
+
 /// The currents \[A\] for the field `b` \[T\] (non-zero) and the gradient along it `g` \[T/m\]
 /// at a point where the coils' unit fields are `unit` (one per coil), within the limits.
 pub fn solve_currents(system: &CoilSystem, unit: &[Field], b: &Vec3, g: &Vec3) -> Currents {
@@ -165,15 +194,16 @@ pub fn solve_currents(system: &CoilSystem, unit: &[Field], b: &Vec3, g: &Vec3) -
         (&m * (x - &x_b) - &r).norm()
     };
     // Candidate: the exact gradient currents scaled by the largest factor within the limits
-    // (the command's direction kept, shorter).
-    let (mut k_lo, mut k_hi) = (0.0, 1.0);
-    for _ in 0..BISECTIONS {
-        let mid = 0.5 * (k_lo + k_hi);
-        if within(&currents_of(y0.as_slice(), mid)) {
-            k_lo = mid;
+    // (the command's direction kept, shorter): k ≤ 1 meeting every coil's |x_j + k y_j| ≤ 1
+    // (linear in k) and the power Σ R_j L_j² (x_j + k y_j)² ≤ P_max (quadratic), in closed
+    // form, then stepped down by ulps while rounding leaves a limit exceeded.
+    let mut k_lo = scale_within(system, x_b.as_slice(), y0.as_slice(), &limit);
+    while k_lo > 0.0 && !within(&currents_of(y0.as_slice(), k_lo)) {
+        k_lo = if k_lo > 1e-300 {
+            k_lo * (1.0 - 4.0 * Real::EPSILON)
         } else {
-            k_hi = mid;
-        }
+            0.0
+        };
     }
     let scaled = to_currents(&(&x_b + &y0 * k_lo));
     // 3. The smallest damping within the limits: from σ_max² · 1e-16 (all but undamped) to
