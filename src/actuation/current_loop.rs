@@ -48,9 +48,10 @@ impl CurrentLoop {
     }
 
     /// [`CurrentLoop::field_per_ampere`] with the gradient's six independent entries: the
-    /// loop's frame quantities combined straight into them, g = q 1 + (∂B_z/∂z − q) n nᵀ
-    /// + w (ρ nᵀ + n ρᵀ) + κ ρ ρᵀ (ρ the position's part across the axis, q = B_ρ/ρ,
-    /// w = (∂B_z/∂ρ)/ρ, κ = (∂B_ρ/∂ρ − B_ρ/ρ)/ρ²), with no 3 × 3 matrix products.
+    /// loop's frame quantities combined straight into them,
+    /// g = q 1 + (∂B_z/∂z − q) n nᵀ + w (ρ nᵀ + n ρᵀ) + κ ρ ρᵀ (ρ the position's part
+    /// across the axis, q = B_ρ/ρ, w = (∂B_z/∂ρ)/ρ, κ = (∂B_ρ/∂ρ − B_ρ/ρ)/ρ²), with no
+    /// 3 × 3 matrix products.
     #[inline]
     pub fn unit_sym(&self, p: &Vec3) -> SymField {
         let n = &self.axis;
