@@ -58,11 +58,14 @@ impl CurrentLoop {
         let d = p - self.centre;
         // A loop facing along a coordinate axis (the six-coil preset's): its frame is that
         // axis and the two others, and half the products below are zero.
-        for k in 0..3 {
-            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-            if n[i] == 0.0 && n[j] == 0.0 {
-                return self.aligned(k, n[k], &d);
-            }
+        if n.y == 0.0 && n.z == 0.0 {
+            return self.aligned::<0, 1, 2>(n.x, &d);
+        }
+        if n.z == 0.0 && n.x == 0.0 {
+            return self.aligned::<1, 2, 0>(n.y, &d);
+        }
+        if n.x == 0.0 && n.y == 0.0 {
+            return self.aligned::<2, 0, 1>(n.z, &d);
         }
         let z = d.dot(n);
         let r = d - n * z;
@@ -89,27 +92,33 @@ impl CurrentLoop {
     }
 
     /// [`CurrentLoop::unit_sym`] of a loop whose axis is `sign` (±1) times the coordinate
-    /// axis `k`, `d` the point's offset from the centre \[m\]: ρ has no k component, so
-    /// g_kk = ∂B_z/∂z, g_ki = ±w ρ_i and g_ij = q δ_ij + κ ρ_i ρ_j across the axis.
+    /// axis `K` (`I`, `J` the two others), `d` the point's offset from the centre \[m\]: ρ has
+    /// no K component, so g_KK = ∂B_z/∂z, g_KI = ±w ρ_I and g_IJ = q δ_IJ + κ ρ_I ρ_J across
+    /// the axis.
     #[inline(always)]
-    fn aligned(&self, k: usize, sign: Real, d: &Vec3) -> SymField {
-        /// The index of g_ij among the six entries (xx, yy, zz, xy, xz, yz).
-        const AT: [[usize; 3]; 3] = [[0, 3, 4], [3, 1, 5], [4, 5, 2]];
-        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        let (ri, rj) = (d[i], d[j]);
-        let f = self.frame(ri * ri + rj * rj, sign * d[k]);
-        let mut out = SymField::default();
-        out.b[k] = sign * f.bz;
-        out.b[i] = f.q * ri;
-        out.b[j] = f.q * rj;
+    fn aligned<const K: usize, const I: usize, const J: usize>(
+        &self,
+        sign: Real,
+        d: &Vec3,
+    ) -> SymField {
+        let (ri, rj) = (d[I], d[J]);
+        let f = self.frame(ri * ri + rj * rj, sign * d[K]);
         let sw = sign * f.w;
-        out.g[k] = f.bz_z;
-        out.g[AT[k][i]] = sw * ri;
-        out.g[AT[k][j]] = sw * rj;
-        out.g[i] = f.q + f.kappa * ri * ri;
-        out.g[j] = f.q + f.kappa * rj * rj;
-        out.g[AT[i][j]] = f.kappa * ri * rj;
-        out
+        let mut b = [0.0; 3];
+        b[K] = sign * f.bz;
+        b[I] = f.q * ri;
+        b[J] = f.q * rj;
+        // The entries (xx, yy, zz, xy, xz, yz): the diagonal at K, I, J, the off-diagonal
+        // pairs {K, I}, {K, J}, {I, J} at 3 + (the index the pair leaves out) mapped
+        // z → xy, y → xz, x → yz.
+        let mut g = [0.0; 6];
+        g[K] = f.bz_z;
+        g[I] = f.q + f.kappa * ri * ri;
+        g[J] = f.q + f.kappa * rj * rj;
+        g[5 - J] = sw * ri;
+        g[5 - I] = sw * rj;
+        g[5 - K] = f.kappa * ri * rj;
+        SymField { b, g }
     }
 
     /// The field in the loop's frame at ρ² \[m²\] and z \[m\] (per ampere).
