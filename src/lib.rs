@@ -45,5 +45,5 @@ pub mod teleop;
 
 pub use data::Data;
 pub use model::Model;
-pub use sim::{Simulation, StepOutcome};
+pub use sim::{Decision, Simulation, StepOutcome};
 pub use spec::Spec;

@@ -59,6 +59,15 @@ pub struct StepOutcome {
     pub nearest_obstacle: Real,
 }
 
+/// What one decision ([`Simulation::step_decision`]) produced.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Decision {
+    /// The sum of its physics steps' rewards (eq. 26 each), in order.
+    pub reward: Real,
+    /// Physics steps taken: `task.control_dt / dt`, fewer when the episode ended first.
+    pub steps: u64,
+}
+
 /// A model and its data: one robot in one vessel. `Send`, no global state.
 #[derive(Clone, Debug)]
 pub struct Simulation {
@@ -362,6 +371,22 @@ impl Simulation {
         o.angular_velocity = d.angular_velocity;
         o.nearest_obstacle = d.nearest_obstacle;
         Ok(&self.last)
+    }
+
+    /// Advances one decision: `action` held for `task.control_dt / dt` physics steps
+    /// ([`Simulation::step`] each), stopping early when the episode ends. Returns the
+    /// decision's reward, the sum of its steps' rewards in order; the last step's outcome is
+    /// [`Simulation::last_outcome`]. With `control_dt` unset (or = dt) this is one step.
+    pub fn step_decision(&mut self, action: impl Into<Action>) -> Result<Decision, StepError> {
+        let action = action.into();
+        let k = self.model.task().decision_steps;
+        let mut reward = self.step(action)?.reward;
+        let mut steps = 1;
+        while steps < k && !self.done() {
+            reward += self.step(action)?.reward;
+            steps += 1;
+        }
+        Ok(Decision { reward, steps })
     }
 
     /// The outcome of the last step (all zero before the first).

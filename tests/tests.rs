@@ -8,6 +8,7 @@ mod cfd;
 mod cli;
 mod coils;
 mod common;
+mod control_rate;
 mod controllers;
 mod digests;
 mod flow;

@@ -58,6 +58,7 @@ def layers(
     target: Any = None,
     start: Any = None,
     duration: Optional[float] = None,
+    control_dt: Optional[float] = None,
 ) -> List[Layer]:
     """Defaults ← spec file ← spec ← the keyword options, the same order as `endonav run`."""
     out: List[Layer] = []
@@ -76,6 +77,8 @@ def layers(
         task["start"] = point(start)
     if duration is not None:
         task["duration"] = float(duration)
+    if control_dt is not None:
+        task["control_dt"] = float(control_dt)
     if task:
         extra["task"] = task
     if extra:

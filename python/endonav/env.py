@@ -51,7 +51,9 @@ class VesselNavEnv(gym.Env):
 
     Spec arguments lay over the defaults in the order of `endonav run`: `scenario` preset ←
     `spec_file` ← `spec` (TOML text, dict or path) ← `anatomy`, `obstacles`, `target`, `start`,
-    `duration`. `reset(options=...)` takes the same keys: `target` alone moves the target for
+    `duration`, `control_dt` (`[task] control_dt` [s]: one `step` holds the action for
+    control_dt/dt physics steps and returns their summed reward; docs/python.md, "Control
+    rate"). `reset(options=...)` takes the same keys: `target` alone moves the target for
     that episode; any other key rebuilds the simulator with those layers added.
     """
 
@@ -68,15 +70,18 @@ class VesselNavEnv(gym.Env):
         start: Any = None,
         duration: Optional[float] = None,
         render_mode: Optional[str] = None,
+        control_dt: Optional[float] = None,
     ):
         if render_mode is not None:
             raise ValueError(f"render_mode {render_mode!r}: this environment does not render")
         self.render_mode = render_mode
         self._scenario = scenario
-        self._layers = _spec.layers(spec, spec_file, anatomy, obstacles, target, start, duration)
+        self._layers = _spec.layers(spec, spec_file, anatomy, obstacles, target, start, duration, control_dt)
         self._sim = _endonav.Sim(scenario, self._layers)
         self.max_gradient = self._sim.max_gradient
         self.dt = self._sim.dt
+        #: One `step` holds the action this long [s] (`control_dt`, `[task] control_dt`; = dt unset).
+        self.control_dt = self._sim.control_dt
         self.observation_space = observation_space()
         self.actuation_mode = self._sim.actuation_mode
         if self.actuation_mode == "currents":

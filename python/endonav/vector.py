@@ -39,14 +39,18 @@ class VesselNavVectorEnv(VectorEnv):
         start: Any = None,
         duration: Optional[float] = None,
         render_mode: Optional[str] = None,
+        control_dt: Optional[float] = None,
     ):
         if render_mode is not None:
             raise ValueError(f"render_mode {render_mode!r}: this environment does not render")
         self.render_mode = None
-        layers = _spec.layers(spec, spec_file, anatomy, obstacles, target, start, duration)
+        layers = _spec.layers(spec, spec_file, anatomy, obstacles, target, start, duration, control_dt)
         self._sim = _endonav.VecSim(int(num_envs), scenario, layers)
         self.num_envs = int(num_envs)
         self.max_gradient = self._sim.max_gradient
+        self.dt = self._sim.dt
+        #: One `step` holds each action this long [s] (`[task] control_dt`; = dt unset).
+        self.control_dt = self._sim.control_dt
         self.single_observation_space = observation_space()
         self.single_action_space = action_space(self.max_gradient)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)

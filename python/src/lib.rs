@@ -29,12 +29,17 @@ create_exception!(
 );
 
 /// What `step` and `step_currents` return: (obs, reward, terminated, truncated, exited,
-/// d_target \[m\], ‖F_c‖ \[N\]).
+/// d_target \[m\], ‖F_c‖ \[N\]) — the reward the decision's sum, the rest as its last step
+/// left them.
 #[allow(clippy::type_complexity)]
-fn step_tuple(sim: &Simulation, out: &StepOutcome) -> (Vec<f64>, f64, bool, bool, bool, f64, f64) {
+fn step_tuple(
+    sim: &Simulation,
+    reward: f64,
+    out: &StepOutcome,
+) -> (Vec<f64>, f64, bool, bool, bool, f64, f64) {
     (
         obs_of(sim).to_vec(),
-        out.reward,
+        reward,
         out.terminated,
         out.truncated,
         out.exited,
@@ -157,8 +162,9 @@ impl Sim {
         obs_of(&self.sim).to_vec()
     }
 
-    /// One step with the commanded gradient \[T/m\]: `(obs, reward, terminated, truncated,
-    /// exited, d_target, contact_force)`.
+    /// One decision with the commanded gradient \[T/m\] held for `task.control_dt / dt`
+    /// physics steps (one when unset; fewer if the episode ends): `(obs, reward, terminated,
+    /// truncated, exited, d_target, contact_force)`, the reward summed over the steps.
     #[allow(clippy::type_complexity)]
     fn step(
         &mut self,
@@ -166,13 +172,13 @@ impl Sim {
         action: [f64; 3],
     ) -> PyResult<(Vec<f64>, f64, bool, bool, bool, f64, f64)> {
         let sim = &mut self.sim;
-        let out = py
-            .detach(|| sim.step(Vec3::from(action)).copied())
+        let r = py
+            .detach(|| sim.step_decision(Vec3::from(action)))
             .map_err(step_error)?;
-        Ok(step_tuple(sim, &out))
+        Ok(step_tuple(sim, r.reward, sim.last_outcome()))
     }
 
-    /// One step with coil currents \[A\] (`[actuation] mode = "currents"`): as `step`.
+    /// One decision with coil currents \[A\] (`[actuation] mode = "currents"`): as `step`.
     #[allow(clippy::type_complexity)]
     fn step_currents(
         &mut self,
@@ -183,10 +189,10 @@ impl Sim {
             PyValueError::new_err(format!("{} currents: too many", currents.len()))
         })?;
         let sim = &mut self.sim;
-        let out = py
-            .detach(|| sim.step(Action::Currents(c)).copied())
+        let r = py
+            .detach(|| sim.step_decision(Action::Currents(c)))
             .map_err(step_error)?;
-        Ok(step_tuple(sim, &out))
+        Ok(step_tuple(sim, r.reward, sim.last_outcome()))
     }
 
     /// `"gradient"`, `"currents"` or `"field"` (`[actuation] mode`).
@@ -248,6 +254,19 @@ impl Sim {
     #[getter]
     fn max_steps(&self) -> u64 {
         self.sim.model().task().max_steps
+    }
+
+    /// The control period \[s\]: `task.control_dt`, or `dt` when unset.
+    #[getter]
+    fn control_dt(&self) -> f64 {
+        let m = self.sim.model();
+        m.task().control_dt.unwrap_or(m.dt())
+    }
+
+    /// Physics steps per decision (`control_dt / dt`).
+    #[getter]
+    fn decision_steps(&self) -> u64 {
+        self.sim.model().task().decision_steps
     }
 
     /// The complete resolved spec as TOML.
@@ -326,7 +345,9 @@ impl VecSim {
         Ok(f64_bytes(py, &self.obs))
     }
 
-    /// Steps every simulation: `actions` are n × 3 f64 bytes \[T/m\]; `reset_seeds`, if given,
+    /// Steps every simulation by one decision (`task.control_dt / dt` physics steps with its
+    /// action held, fewer if its episode ends; rewards summed): `actions` are n × 3 f64 bytes
+    /// \[T/m\]; `reset_seeds`, if given,
     /// has one entry per simulation, `None` or the seed to reset it with instead of stepping.
     /// Returns `(obs, rewards, terminated, truncated)` as bytes (f64, f64, u8, u8).
     #[pyo3(signature = (actions, reset_seeds=None))]
@@ -371,10 +392,11 @@ impl VecSim {
                 *te = 0;
                 *tr = 0;
             } else {
-                let out = s
-                    .step(Vec3::new(a[3 * i], a[3 * i + 1], a[3 * i + 2]))
+                let d = s
+                    .step_decision(Vec3::new(a[3 * i], a[3 * i + 1], a[3 * i + 2]))
                     .map_err(|e| (i, e))?;
-                *r = out.reward;
+                let out = s.last_outcome();
+                *r = d.reward;
                 *te = out.terminated as u8;
                 *tr = out.truncated as u8;
             }
@@ -418,6 +440,25 @@ impl VecSim {
     #[getter]
     fn max_gradient(&self) -> f64 {
         self.sims[0].model().coils().max_gradient
+    }
+
+    /// The logged step \[s\].
+    #[getter]
+    fn dt(&self) -> f64 {
+        self.sims[0].model().dt()
+    }
+
+    /// The control period \[s\]: `task.control_dt`, or `dt` when unset.
+    #[getter]
+    fn control_dt(&self) -> f64 {
+        let m = self.sims[0].model();
+        m.task().control_dt.unwrap_or(m.dt())
+    }
+
+    /// The complete resolved spec as TOML.
+    #[getter]
+    fn spec_toml(&self) -> String {
+        self.sims[0].model().spec().to_toml()
     }
 }
 

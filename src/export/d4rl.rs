@@ -34,6 +34,8 @@ struct Arrays {
     observations: Vec<f32>,
     next_observations: Vec<f32>,
     actions: Vec<f32>,
+    /// The applied gradients exactly \[T/m\] (`infos/applied_actions`).
+    applied_actions: Vec<f64>,
     rewards: Vec<f32>,
     terminals: Vec<bool>,
     timeouts: Vec<bool>,
@@ -73,6 +75,10 @@ pub fn export_npz(episodes: &[(i64, PathBuf)], out: &Path) -> Result<ExportSumma
     w.add(
         "next_observations",
         &npy::f32_array(&[n, OBS_DIM], &a.next_observations),
+    )?;
+    w.add(
+        "infos/applied_actions",
+        &npy::f64_matrix(&[n, 3], &a.applied_actions),
     )?;
     w.add("infos/t", &npy::f64_array(&a.t))?;
     w.add("infos/step", &npy::i64_array(&a.step))?;
@@ -177,7 +183,12 @@ fn add_episode(
             COLUMNS.join(",")
         )));
     }
+    // Physics steps per decision: one transition per decision, its reward the sum of its
+    // rows' (in order, as `Simulation::step_decision` sums them).
+    let k = model.task().decision_steps;
     let mut rows = 0u64;
+    let mut in_decision = 0u64;
+    let mut reward = 0.0f64;
     let mut record = csv::StringRecord::new();
     let mut v = [0.0f64; 12];
     while r.read_record(&mut record).map_err(|e| bad(e.to_string()))? {
@@ -191,19 +202,34 @@ fn add_episode(
         let vel = Vec3::new(v[4], v[5], v[6]);
         let g = Vec3::new(v[8], v[9], v[10]);
         let next = row_observation(&model, v[0], &p, &vel, v[7], &g, &target);
-        a.t.push(prev[0]);
-        a.observations.extend(prev.iter().map(|&x| x as f32));
-        a.next_observations.extend(next.iter().map(|&x| x as f32));
-        a.actions.extend([v[8] as f32, v[9] as f32, v[10] as f32]);
-        a.rewards.push(v[11] as f32);
-        a.step.push(rows as i64);
-        a.episode_id.push(id);
-        a.seed.push(summary.seed as i64);
-        a.terminals.push(false);
-        a.timeouts.push(false);
-        a.exited.push(false);
+        if in_decision == 0 {
+            a.t.push(prev[0]);
+            a.observations.extend(prev.iter().map(|&x| x as f32));
+            a.actions.extend([v[8] as f32, v[9] as f32, v[10] as f32]);
+            a.applied_actions.extend([v[8], v[9], v[10]]);
+            a.step.push(rows as i64);
+            a.episode_id.push(id);
+            a.seed.push(summary.seed as i64);
+            a.terminals.push(false);
+            a.timeouts.push(false);
+            a.exited.push(false);
+            reward = v[11];
+        } else {
+            reward += v[11];
+        }
+        in_decision += 1;
+        if in_decision == k {
+            a.next_observations.extend(next.iter().map(|&x| x as f32));
+            a.rewards.push(reward as f32);
+            in_decision = 0;
+        }
         prev = next;
         rows += 1;
+    }
+    if in_decision > 0 {
+        // The last decision, cut short by the episode's end.
+        a.next_observations.extend(prev.iter().map(|&x| x as f32));
+        a.rewards.push(reward as f32);
     }
     if rows != summary.steps {
         return Err(bad(format!(

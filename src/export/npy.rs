@@ -74,6 +74,16 @@ pub fn f64_array(data: &[f64]) -> Vec<u8> {
     out
 }
 
+/// A float64 array of `shape` (row-major).
+pub fn f64_matrix(shape: &[usize], data: &[f64]) -> Vec<u8> {
+    let mut out = header(Dtype::F64, shape);
+    out.reserve(data.len() * 8);
+    for v in data {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
+    out
+}
+
 /// An int64 vector.
 pub fn i64_array(data: &[i64]) -> Vec<u8> {
     let mut out = header(Dtype::I64, &[data.len()]);

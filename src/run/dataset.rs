@@ -21,7 +21,12 @@ pub const PAPER_COLUMNS: &str = "t,x,y,z,v_x,v_y,v_z,v_fluid,grad_bx,grad_by,gra
 /// on).
 pub const EXTENDED_COLUMNS: &str = "f_contact_n,f_electrostatic_n,f_drag_n,f_magnetic_n,gap_m,d_target_m,d_target_prev_m,substeps,terminated,truncated,f_contact_max_n,contact_impulse_ns,omega_x,omega_y,omega_z";
 
-/// The columns appended after [`EXTENDED_COLUMNS`] when the spec has obstacles: the norm of
+/// The column appended after [`EXTENDED_COLUMNS`] when the spec sets `task.control_dt`: 1 on
+/// the first physics step of each decision (where the controller chose the action held
+/// through the decision), 0 on the others.
+pub const DECISION_COLUMN: &str = "decision";
+
+/// The columns appended after [`EXTENDED_COLUMNS`] (and [`DECISION_COLUMN`]) when the spec has obstacles: the norm of
 /// the robot–obstacle force \[N\] and the surface gap to the nearest obstacle \[m\] (negative:
 /// indentation; empty-window runs write `NaN`).
 pub const OBSTACLE_EXTENDED_COLUMNS: &str = "f_obstacle_n,nearest_obstacle_m";
@@ -46,6 +51,9 @@ pub struct DatasetWriter<W: Write> {
     obstacles: bool,
     /// Whether the coil-mode columns follow (extended rows of a coil mode).
     coils: bool,
+    /// Physics steps per decision when the `decision` column is written (extended rows
+    /// with `task.control_dt` set).
+    decisions: Option<u64>,
     /// Rows not yet written: `buf[..pos]` (the buffer always has [`ROW_MAX`] bytes of room
     /// past [`CHUNK`], so a row never checks for space).
     buf: Box<[u8]>,
@@ -113,17 +121,35 @@ impl<W: Write> DatasetWriter<W> {
     /// Like [`DatasetWriter::with_obstacles`]; with the names of a coil mode's coils (and
     /// `extended`) the coil columns (currents, then `COIL_FIELD_COLUMNS`) come last.
     pub fn with_columns(
-        mut out: W,
+        out: W,
         extended: bool,
         obstacles: bool,
         coils: &[&str],
     ) -> io::Result<Self> {
+        Self::with_decisions(out, extended, obstacles, coils, None)
+    }
+
+    /// Like [`DatasetWriter::with_columns`]; with `decision_steps` (physics steps per decision,
+    /// when `task.control_dt` is set) and `extended` the [`DECISION_COLUMN`] follows the
+    /// extended columns.
+    pub fn with_decisions(
+        mut out: W,
+        extended: bool,
+        obstacles: bool,
+        coils: &[&str],
+        decision_steps: Option<u64>,
+    ) -> io::Result<Self> {
         let obstacles = extended && obstacles;
         let has_coils = extended && !coils.is_empty();
+        let decisions = decision_steps.filter(|_| extended).map(|k| k.max(1));
         out.write_all(PAPER_COLUMNS.as_bytes())?;
         if extended {
             out.write_all(b",")?;
             out.write_all(EXTENDED_COLUMNS.as_bytes())?;
+        }
+        if decisions.is_some() {
+            out.write_all(b",")?;
+            out.write_all(DECISION_COLUMN.as_bytes())?;
         }
         if obstacles {
             out.write_all(b",")?;
@@ -152,6 +178,7 @@ impl<W: Write> DatasetWriter<W> {
             extended,
             obstacles,
             coils: has_coils,
+            decisions,
             buf: vec![0; CHUNK + ROW_MAX].into_boxed_slice(),
             pos: 0,
             fmt: zmij::Buffer::new(),
@@ -285,6 +312,9 @@ impl<W: Write> DatasetWriter<W> {
             self.num(o.contact_impulse);
             for w in o.angular_velocity.iter() {
                 self.num(*w);
+            }
+            if let Some(k) = self.decisions {
+                self.push_field(if o.step.is_multiple_of(k) { b"1" } else { b"0" });
             }
         }
         if self.obstacles {

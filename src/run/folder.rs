@@ -70,8 +70,15 @@ impl RunFolder {
         }
         let file = AtomicFile::create(&dir.join("dataset.csv"))?;
         let names = model.drive().map(|d| d.system.names()).unwrap_or_default();
-        let dataset =
-            DatasetWriter::with_columns(file, opts.extended, model.obstacles().is_some(), &names)?;
+        let task = model.task();
+        let decisions = task.control_dt.map(|_| task.decision_steps);
+        let dataset = DatasetWriter::with_decisions(
+            file,
+            opts.extended,
+            model.obstacles().is_some(),
+            &names,
+            decisions,
+        )?;
         let every = model.obstacles().map_or(0, |o| o.spec.csv_every);
         let obstacles = if every > 0 {
             let file = AtomicFile::create(&dir.join("obstacles.csv"))?;

@@ -20,7 +20,8 @@ mod summary;
 
 pub use atomic::{AtomicFile, sync_filesystem};
 pub use dataset::{
-    COIL_FIELD_COLUMNS, DatasetWriter, EXTENDED_COLUMNS, OBSTACLE_EXTENDED_COLUMNS, PAPER_COLUMNS,
+    COIL_FIELD_COLUMNS, DECISION_COLUMN, DatasetWriter, EXTENDED_COLUMNS,
+    OBSTACLE_EXTENDED_COLUMNS, PAPER_COLUMNS,
 };
 pub use episode::{EpisodeResult, run_episode};
 pub use folder::{Durability, RunFolder, RunOptions, write_run};

@@ -45,6 +45,14 @@ pub struct Summary {
     pub peak_power_w: Option<f64>,
     /// Sum of rewards.
     pub total_reward: f64,
+    /// `task.control_dt`, the control period \[s\] (absent when unset: one decision per
+    /// step).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control_dt_s: Option<f64>,
+    /// Decisions taken: actions chosen, each held for `control_dt / dt` steps (the last may be
+    /// cut short by the episode's end); absent when `task.control_dt` is unset.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub decisions: Option<u64>,
     /// Start position \[m\].
     pub start_position: [f64; 3],
     /// Final position \[m\].
@@ -112,6 +120,11 @@ impl Summary {
             peak_current_a: m.drive().map(|_| d.peak_current),
             peak_power_w: m.drive().map(|_| d.peak_power),
             total_reward: d.total_reward,
+            control_dt_s: m.task().control_dt,
+            decisions: m
+                .task()
+                .control_dt
+                .map(|_| d.step.div_ceil(m.task().decision_steps)),
             start_position: d.start.into(),
             final_position: d.position.into(),
             final_velocity: d.velocity.into(),

@@ -50,6 +50,12 @@ pub struct TaskSpec {
     /// default, as at the time limit) or `"terminate"` (a failure: a TD learner must not
     /// bootstrap through it; docs/python.md).
     pub exit: ExitRule,
+    /// The control period \[s\]: a controller's action is held for `control_dt / dt`
+    /// physics steps and their rewards summed into one decision (unset: `dt`, the paper's
+    /// one action per physics step). It must be a multiple of the physics step `dt` within
+    /// 1e-9 relative (docs/python.md, "Control rate").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control_dt: Option<f64>,
 }
 
 /// How an episode ends when the robot leaves the vessel (`task.exit`).
@@ -74,6 +80,7 @@ impl Default for TaskSpec {
             random_margin: 5e-3,
             random_separation: None,
             exit: ExitRule::Truncate,
+            control_dt: None,
         }
     }
 }

@@ -72,6 +72,37 @@ pub struct Task {
     pub contact_sample: ContactSample,
     /// Whether leaving the vessel terminates (else truncates) the episode.
     pub exit_terminates: bool,
+    /// Physics steps per decision: a controller's action is held this many steps
+    /// (`task.control_dt / dt`; 1 when unset, the paper's).
+    pub decision_steps: u64,
+    /// `task.control_dt` as the spec sets it \[s\] (`None`: unset, one decision per step).
+    pub control_dt: Option<Real>,
+}
+
+/// Relative tolerance within which `task.control_dt` must be a multiple of `dt`.
+pub const CONTROL_DT_TOLERANCE: Real = 1e-9;
+
+/// Physics steps per decision for `task.control_dt = control_dt` \[s\] and the physics step
+/// `dt` \[s\]: refused (naming the key and the value) unless it is a positive finite multiple
+/// of `dt` within [`CONTROL_DT_TOLERANCE`] relative.
+pub fn decision_steps(control_dt: Real, dt: Real) -> Result<u64, SpecError> {
+    let bad = |reason: String| SpecError::invalid("task.control_dt", control_dt, &reason);
+    if !(control_dt.is_finite() && control_dt > 0.0) {
+        return Err(bad(format!(
+            "must be a positive multiple of the physics step dt = {dt} s"
+        )));
+    }
+    let k = (control_dt / dt).round();
+    if k < 1.0 || (k * dt - control_dt).abs() > CONTROL_DT_TOLERANCE * control_dt {
+        let near = (k.max(1.0)) * dt;
+        return Err(bad(format!(
+            "is not a multiple of the physics step dt = {dt} s (within 1e-9 relative; the nearest is {near} s)"
+        )));
+    }
+    if k > u32::MAX as Real {
+        return Err(bad(format!("is more than {} physics steps", u32::MAX)));
+    }
+    Ok(k as u64)
 }
 
 impl Task {
@@ -136,6 +167,11 @@ impl Task {
             reward: reward.clone(),
             contact_sample,
             exit_terminates: task.exit == ExitRule::Terminate,
+            decision_steps: match task.control_dt {
+                None => 1,
+                Some(c) => decision_steps(c, dt)?,
+            },
+            control_dt: task.control_dt,
         })
     }
 

@@ -17,7 +17,7 @@ mod points;
 mod presets;
 mod reward;
 
-pub use episode::{Judgement, Task, Transition};
+pub use episode::{CONTROL_DT_TOLERANCE, Judgement, Task, Transition, decision_steps};
 pub use observation::{OBS_DIM, OBSERVATION_NAMES, Observation};
 pub use points::{PointChoice, Stream, along_inlet, along_longest_path, random_draw, random_point};
 pub use presets::{SCENARIOS, Scenario};
