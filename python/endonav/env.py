@@ -15,20 +15,34 @@ OBSERVATION_NAMES = tuple(_endonav.observation_names())
 SEED_BOUND = 2**63 - 1
 
 
-def observation_space() -> spaces.Box:
-    """The observation space: `OBS_DIM` float64 values, unbounded (`docs/python.md`)."""
-    return spaces.Box(-np.inf, np.inf, shape=(OBS_DIM,), dtype=np.float64)
+#: The spaces' default element type (learners take float32; `dtype=numpy.float64` gives the
+#: simulator's values exactly).
+DEFAULT_DTYPE = np.float32
 
 
-def action_space(max_gradient: float) -> spaces.Box:
+def space_dtype(dtype) -> np.dtype:
+    """`dtype` (a numpy dtype or its name) checked: float32 or float64."""
+    d = np.dtype(dtype)
+    if d not in (np.dtype(np.float32), np.dtype(np.float64)):
+        raise ValueError(f"dtype {dtype!r}: expected float32 or float64")
+    return d
+
+
+def observation_space(dtype=DEFAULT_DTYPE) -> spaces.Box:
+    """The observation space: `OBS_DIM` values of `dtype`, unbounded (`docs/python.md`)."""
+    return spaces.Box(-np.inf, np.inf, shape=(OBS_DIM,), dtype=space_dtype(dtype))
+
+
+def action_space(max_gradient: float, dtype=DEFAULT_DTYPE) -> spaces.Box:
     """The action space: the commanded gradient (∇B_x, ∇B_y, ∇B_z) within the coil limit [T/m]."""
-    return spaces.Box(-max_gradient, max_gradient, shape=(3,), dtype=np.float64)
+    return spaces.Box(-max_gradient, max_gradient, shape=(3,), dtype=space_dtype(dtype))
 
 
-def currents_space(max_currents) -> spaces.Box:
+def currents_space(max_currents, dtype=DEFAULT_DTYPE) -> spaces.Box:
     """The action space of `[actuation] mode = "currents"`: one current per coil within its limit [A]."""
-    high = np.asarray(max_currents, dtype=np.float64)
-    return spaces.Box(-high, high, dtype=np.float64)
+    d = space_dtype(dtype)
+    high = np.asarray(max_currents, dtype=d)
+    return spaces.Box(-high, high, dtype=d)
 
 
 def episode_seed(rng: np.random.Generator) -> int:
@@ -43,6 +57,8 @@ class VesselNavEnv(gym.Env):
       levitation gradient if `[actuation] levitation` is on and saturates each component at the
       coil limit (`[actuation] max_gradient`, 1 T/m by default); with `[actuation] mode =
       "currents"` the coil currents [A], Box(±max_current per coil, (n,)) (`docs/coils.md`);
+    - spaces of `dtype` (float32 by default, for learning; `numpy.float64` for the simulator's
+      values exactly); the action is taken as float64 either way;
     - observation: the vector of `endonav::task::Observation::vector` (see `OBSERVATION_NAMES` and
       `docs/python.md`), the same as the `.npz` export writes;
     - reward: eq. 26 (5000·Δd − 1e6·‖F_c‖, +5000 on reaching the target);
@@ -71,6 +87,7 @@ class VesselNavEnv(gym.Env):
         duration: Optional[float] = None,
         render_mode: Optional[str] = None,
         control_dt: Optional[float] = None,
+        dtype: Any = DEFAULT_DTYPE,
     ):
         if render_mode is not None:
             raise ValueError(f"render_mode {render_mode!r}: this environment does not render")
@@ -82,13 +99,15 @@ class VesselNavEnv(gym.Env):
         self.dt = self._sim.dt
         #: One `step` holds the action this long [s] (`control_dt`, `[task] control_dt`; = dt unset).
         self.control_dt = self._sim.control_dt
-        self.observation_space = observation_space()
+        #: The spaces' element type (`dtype`: float32 by default, float64 exact).
+        self.dtype = space_dtype(dtype)
+        self.observation_space = observation_space(self.dtype)
         self.actuation_mode = self._sim.actuation_mode
         if self.actuation_mode == "currents":
-            self.action_space = currents_space(self._sim.max_currents)
+            self.action_space = currents_space(self._sim.max_currents, self.dtype)
         else:
-            self.action_space = action_space(self.max_gradient)
-        self._obs = np.zeros(OBS_DIM)
+            self.action_space = action_space(self.max_gradient, self.dtype)
+        self._obs = np.zeros(OBS_DIM, dtype=self.dtype)
         self.episode_seed: Optional[int] = None
 
     @property
@@ -120,7 +139,7 @@ class VesselNavEnv(gym.Env):
                     raise ValueError(f"unknown reset options {sorted(options)}")
                 self._sim = _endonav.Sim(self._scenario, self._layers + extra)
         self.episode_seed = seed if seed is not None else episode_seed(self.np_random)
-        self._obs = np.array(self._sim.reset(self.episode_seed, target))
+        self._obs = np.array(self._sim.reset(self.episode_seed, target), dtype=self.dtype)
         return self._obs.copy(), {"episode_seed": self.episode_seed}
 
     def step(self, action):
@@ -131,7 +150,7 @@ class VesselNavEnv(gym.Env):
             a = np.asarray(action, dtype=np.float64).reshape(3).tolist()
             out = self._sim.step(a)
         obs, reward, terminated, truncated, exited, d_target, f_contact = out
-        self._obs = np.array(obs)
+        self._obs = np.array(obs, dtype=self.dtype)
         info = {"d_target": d_target, "contact_force": f_contact, "exited": exited}
         return self._obs.copy(), reward, terminated, truncated, info
 

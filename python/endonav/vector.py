@@ -10,7 +10,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from . import _endonav, _spec
-from .env import OBS_DIM, action_space, episode_seed, observation_space
+from .env import DEFAULT_DTYPE, OBS_DIM, action_space, episode_seed, observation_space, space_dtype
 
 
 class VesselNavVectorEnv(VectorEnv):
@@ -40,6 +40,7 @@ class VesselNavVectorEnv(VectorEnv):
         duration: Optional[float] = None,
         render_mode: Optional[str] = None,
         control_dt: Optional[float] = None,
+        dtype: Any = DEFAULT_DTYPE,
     ):
         if render_mode is not None:
             raise ValueError(f"render_mode {render_mode!r}: this environment does not render")
@@ -51,8 +52,9 @@ class VesselNavVectorEnv(VectorEnv):
         self.dt = self._sim.dt
         #: One `step` holds each action this long [s] (`[task] control_dt`; = dt unset).
         self.control_dt = self._sim.control_dt
-        self.single_observation_space = observation_space()
-        self.single_action_space = action_space(self.max_gradient)
+        self.dtype = space_dtype(dtype)
+        self.single_observation_space = observation_space(self.dtype)
+        self.single_action_space = action_space(self.max_gradient, self.dtype)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self._rngs: List[np.random.Generator] = [seeding.np_random()[0] for _ in range(self.num_envs)]
@@ -88,6 +90,7 @@ class VesselNavVectorEnv(VectorEnv):
                 ep.append(episode_seed(self._rngs[i]))
         self.episode_seeds = np.array(ep, dtype=np.uint64)
         obs = np.frombuffer(self._sim.reset(ep, target), dtype=np.float64).reshape(self.num_envs, OBS_DIM)
+        obs = obs.astype(self.dtype, copy=False)
         self._needs_reset[:] = False
         return obs, {}
 
@@ -104,6 +107,7 @@ class VesselNavVectorEnv(VectorEnv):
                 self.episode_seeds[i] = s
         obs, rew, term, trunc = self._sim.step(a.tobytes(), reset_seeds)
         obs = np.frombuffer(obs, dtype=np.float64).reshape(self.num_envs, OBS_DIM)
+        obs = obs.astype(self.dtype, copy=False)
         rewards = np.frombuffer(rew, dtype=np.float64)
         terminated = np.frombuffer(term, dtype=np.bool_)
         truncated = np.frombuffer(trunc, dtype=np.bool_)

@@ -468,18 +468,21 @@ fn observation_names() -> Vec<&'static str> {
     OBSERVATION_NAMES.to_vec()
 }
 
-/// Writes the D4RL-style `.npz` of a run folder or a batch folder (`endonav export`):
-/// returns `(episodes, transitions)`.
+/// Writes the D4RL-style `.npz` of a run folder or a batch folder (`endonav export`), the
+/// observations in `dtype` (`"float32"` or `"float64"`): returns `(episodes, transitions)`.
 #[pyfunction]
+#[pyo3(signature = (input, out, dtype="float32"))]
 fn export_npz(
     py: Python<'_>,
     input: std::path::PathBuf,
     out: std::path::PathBuf,
+    dtype: &str,
 ) -> PyResult<(usize, usize)> {
+    let dtype: endonav::export::ObsDtype = dtype.parse().map_err(PyValueError::new_err)?;
     let s = py
         .detach(|| {
             let episodes = endonav::batch::episode_folders(&input).map_err(|e| e.to_string())?;
-            endonav::export::export_npz(&episodes, &out).map_err(|e| e.to_string())
+            endonav::export::export_npz_as(&episodes, &out, dtype).map_err(|e| e.to_string())
         })
         .map_err(PyValueError::new_err)?;
     Ok((s.episodes, s.transitions))

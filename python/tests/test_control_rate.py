@@ -31,7 +31,7 @@ def test_one_step_is_ten_physics_steps_and_sums_their_rewards(endonav_cli, tmp_p
     col = {n: i for i, n in enumerate(names)}
     assert len(rows) == 250
     assert np.array_equal(rows[:, col["decision"]], (np.arange(250) % 10 == 0).astype(float))
-    env = endonav.VesselNavEnv(scenario="upstream", spec=SPEC, control_dt=CONTROL_DT)
+    env = endonav.VesselNavEnv(scenario="upstream", spec=SPEC, control_dt=CONTROL_DT, dtype=np.float64)
     assert env.control_dt == pytest.approx(CONTROL_DT, rel=1e-15) and env.dt == DT
     env.reset(seed=4)
     for k in range(25):

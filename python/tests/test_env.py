@@ -94,7 +94,7 @@ def test_rollout_equals_the_cli_run_of_the_same_spec_and_actions(tmp_path, endon
     rows, names = read_dataset(tmp_path / "run" / "dataset.csv")
     assert names[:12] == "t,x,y,z,v_x,v_y,v_z,v_fluid,grad_bx,grad_by,grad_bz,reward".split(",")
 
-    env = endonav.VesselNavEnv(spec_file=str(spec))
+    env = endonav.VesselNavEnv(spec_file=str(spec), dtype=np.float64)
     env.reset(seed=7)
     got = []
     for k, a in enumerate(actions):

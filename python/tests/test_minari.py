@@ -82,3 +82,79 @@ def test_datacollector_recording_loads_back_with_the_same_transitions():
             o, r, te, tr, _ = env.step(a)
             assert np.array_equal(ep.observations[k + 1], o) and ep.rewards[k] == r
             assert ep.terminations[k] == te and ep.truncations[k] == tr
+
+
+def _batch(tmp_path, endonav_cli, overrides="", dtype="float32"):
+    """A batch of 2 seeds × the `upstream` controller at control_dt = 10 dt, exported."""
+    b = tmp_path / "b.toml"
+    b.write_text(
+        "seeds = [0, 1]\nduration = 0.02\nnpz = true\ncontrollers = [\"upstream\"]\nanatomies = [\"cylinder\"]\n"
+        "[spec.task]\ncontrol_dt = 0.002\n" + overrides
+    )
+    endonav_cli("batch", b, "--out", tmp_path / "batch")
+    npz = tmp_path / f"batch-{dtype}.npz"
+    endonav._endonav.export_npz(str(tmp_path / "batch"), str(npz), dtype)
+    return npz
+
+
+def test_a_batch_dataset_recovers_its_environment_without_arguments(tmp_path, endonav_cli):
+    npz = _batch(tmp_path, endonav_cli)
+    ds = datasets.npz_to_minari(npz, "endonav/recover-v0")
+    ds = minari.load_dataset("endonav/recover-v0")
+    env = ds.recover_environment()
+    # The spaces, element type included (float32 by default), are the dataset's.
+    assert env.observation_space == ds.observation_space
+    assert env.action_space == ds.action_space
+    assert env.observation_space.dtype == np.float32 == ds.observation_space.dtype
+    assert env.unwrapped.control_dt == pytest.approx(0.002, rel=1e-12)
+    # Replaying the exactly kept applied actions reproduces every episode.
+    for ep in ds.iterate_episodes():
+        o, _ = env.reset(seed=int(ep.id))
+        assert np.array_equal(o, ep.observations[0])
+        applied = ep.infos["applied_actions"]
+        assert applied.dtype == np.float64 and np.isnan(applied[-1]).all()
+        for k in range(len(ep.rewards)):
+            assert np.array_equal(np.float32(applied[k]), ep.actions[k])
+            o, r, te, tr, _ = env.step(applied[k])
+            assert np.array_equal(o, ep.observations[k + 1]) and np.float32(r) == ep.rewards[k]
+        assert tr and len(ep.rewards) == 10, "0.02 s in decisions of 0.002 s"
+
+
+def test_float64_datasets_hold_the_environments_values_exactly(tmp_path, endonav_cli):
+    npz = _batch(tmp_path, endonav_cli, dtype="float64")
+    datasets.npz_to_minari(npz, "endonav/exact-v0", dtype=np.float64)
+    ds = minari.load_dataset("endonav/exact-v0")
+    env = ds.recover_environment()
+    assert env.observation_space == ds.observation_space and ds.observation_space.dtype == np.float64
+    assert env.action_space == ds.action_space and ds.action_space.dtype == np.float64
+    ep = next(ds.iterate_episodes())
+    o, _ = env.reset(seed=0)
+    for k in range(len(ep.rewards)):
+        o, r, *_ = env.step(ep.actions[k])
+        assert np.array_equal(o, ep.observations[k + 1])
+
+
+def test_a_mixed_spec_batch_records_each_episodes_spec(tmp_path, endonav_cli):
+    npz = _batch(
+        tmp_path,
+        endonav_cli,
+        '[[overrides]]\nname = "wide"\nspec.anatomy.diameter = 4e-3\n'
+        '[[overrides]]\nname = "narrow"\nspec.anatomy.diameter = 3e-3\n',
+    )
+    with np.load(npz) as z:
+        assert len(z["specs"]) == 2
+    datasets.npz_to_minari(npz, "endonav/mixed-v0")
+    ds = minari.load_dataset("endonav/mixed-v0")
+    assert ds.total_episodes == 4
+    specs = ds.storage.metadata[datasets.SPECS_KEY]
+    assert len(specs) == 2 and ds.env_spec.kwargs["spec"] == specs[0], "recover uses the first"
+    assert sum("diameter = 0.004" in s for s in specs) == 1, "one spec per override"
+    seen = set()
+    for ep in ds.iterate_episodes():
+        spec = datasets.episode_spec(ds, ep)
+        seen.add(spec)
+        env = datasets.episode_env(ds, ep)
+        # The episode's own spec, whole (the resolved spec round-trips through TOML).
+        assert env.spec_toml == spec
+        assert env.observation_space == ds.observation_space
+    assert seen == set(specs)

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use endonav::export::{ExportError, export_npz};
+use endonav::export::{ExportError, ObsDtype, export_npz_as};
 use endonav::task::OBS_DIM;
 
 use crate::cli::BadInput;
@@ -15,6 +15,10 @@ pub struct ExportArgs {
     /// The `.npz` to write.
     #[arg(long)]
     pub out: PathBuf,
+    /// The observations' element type: float32 (for learning) or float64 (the
+    /// environment's values exactly).
+    #[arg(long, default_value = "float32")]
+    pub dtype: ObsDtype,
 }
 
 /// Writes the `.npz`.
@@ -26,13 +30,15 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
             e.into()
         }
     })?;
-    let s = export_npz(&episodes, &args.out).map_err(|e: ExportError| -> anyhow::Error {
-        if e.is_bad_input() {
-            BadInput(e.to_string()).into()
-        } else {
-            e.into()
-        }
-    })?;
+    let s = export_npz_as(&episodes, &args.out, args.dtype).map_err(
+        |e: ExportError| -> anyhow::Error {
+            if e.is_bad_input() {
+                BadInput(e.to_string()).into()
+            } else {
+                e.into()
+            }
+        },
+    )?;
     println!(
         "wrote {}: {} episodes, {} transitions, observations [{}, {OBS_DIM}]",
         args.out.display(),

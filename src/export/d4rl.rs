@@ -29,10 +29,32 @@ const COLUMNS: [&str; 12] = [
     "t", "x", "y", "z", "v_x", "v_y", "v_z", "v_fluid", "grad_bx", "grad_by", "grad_bz", "reward",
 ];
 
+/// The element type of `observations` and `next_observations`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ObsDtype {
+    /// float32 (the default: what learners take).
+    #[default]
+    F32,
+    /// float64: the environment's values exactly (`VesselNavEnv(dtype=numpy.float64)`).
+    F64,
+}
+
+impl std::str::FromStr for ObsDtype {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "float32" => Ok(Self::F32),
+            "float64" => Ok(Self::F64),
+            other => Err(format!("dtype `{other}`: expected float32 or float64")),
+        }
+    }
+}
+
 #[derive(Default)]
 struct Arrays {
-    observations: Vec<f32>,
-    next_observations: Vec<f32>,
+    observations: Vec<f64>,
+    next_observations: Vec<f64>,
     actions: Vec<f32>,
     /// The applied gradients exactly \[T/m\] (`infos/applied_actions`).
     applied_actions: Vec<f64>,
@@ -44,6 +66,10 @@ struct Arrays {
     episode_id: Vec<i64>,
     seed: Vec<i64>,
     exited: Vec<bool>,
+    /// Index into `specs` of each transition's episode.
+    spec_index: Vec<i64>,
+    /// The distinct `spec.toml` texts, in order of first appearance.
+    specs: Vec<String>,
 }
 
 /// Exports the run folders `episodes` (`(episode id, folder)`, each with `summary.json`,
@@ -57,6 +83,15 @@ struct Arrays {
 /// that reached the target, `timeouts` on the last of one that was truncated (time limit or
 /// left the vessel); never both.
 pub fn export_npz(episodes: &[(i64, PathBuf)], out: &Path) -> Result<ExportSummary, ExportError> {
+    export_npz_as(episodes, out, ObsDtype::F32)
+}
+
+/// [`export_npz`] with the observations in `dtype`.
+pub fn export_npz_as(
+    episodes: &[(i64, PathBuf)],
+    out: &Path,
+    dtype: ObsDtype,
+) -> Result<ExportSummary, ExportError> {
     let mut a = Arrays::default();
     let mut models: HashMap<String, Arc<Model>> = HashMap::new();
     for (id, dir) in episodes {
@@ -64,18 +99,19 @@ pub fn export_npz(episodes: &[(i64, PathBuf)], out: &Path) -> Result<ExportSumma
     }
     let n = a.rewards.len();
     let mut w = NpzWriter::create(out)?;
-    w.add(
-        "observations",
-        &npy::f32_array(&[n, OBS_DIM], &a.observations),
-    )?;
+    let obs = |v: &[f64]| match dtype {
+        ObsDtype::F32 => {
+            let v: Vec<f32> = v.iter().map(|&x| x as f32).collect();
+            npy::f32_array(&[n, OBS_DIM], &v)
+        }
+        ObsDtype::F64 => npy::f64_matrix(&[n, OBS_DIM], v),
+    };
+    w.add("observations", &obs(&a.observations))?;
     w.add("actions", &npy::f32_array(&[n, 3], &a.actions))?;
     w.add("rewards", &npy::f32_array(&[n], &a.rewards))?;
     w.add("terminals", &npy::bool_array(&a.terminals))?;
     w.add("timeouts", &npy::bool_array(&a.timeouts))?;
-    w.add(
-        "next_observations",
-        &npy::f32_array(&[n, OBS_DIM], &a.next_observations),
-    )?;
+    w.add("next_observations", &obs(&a.next_observations))?;
     w.add(
         "infos/applied_actions",
         &npy::f64_matrix(&[n, 3], &a.applied_actions),
@@ -89,6 +125,9 @@ pub fn export_npz(episodes: &[(i64, PathBuf)], out: &Path) -> Result<ExportSumma
         "infos/observation_names",
         &npy::str_array(&OBSERVATION_NAMES),
     )?;
+    w.add("infos/spec_index", &npy::i64_array(&a.spec_index))?;
+    let specs: Vec<&str> = a.specs.iter().map(String::as_str).collect();
+    w.add("specs", &npy::str_array(&specs))?;
     w.commit()?;
     Ok(ExportSummary {
         episodes: episodes.len(),
@@ -149,8 +188,15 @@ fn add_episode(
                 Model::compile(&spec)
                     .map_err(|e| ExportError::invalid(&spec_path, e.to_string()))?,
             );
-            models.insert(spec_text, m.clone());
+            models.insert(spec_text.clone(), m.clone());
             m
+        }
+    };
+    let spec_index = match a.specs.iter().position(|s| *s == spec_text) {
+        Some(i) => i,
+        None => {
+            a.specs.push(spec_text.clone());
+            a.specs.len() - 1
         }
     };
     // The start state exactly as the episode saw it.
@@ -204,7 +250,7 @@ fn add_episode(
         let next = row_observation(&model, v[0], &p, &vel, v[7], &g, &target);
         if in_decision == 0 {
             a.t.push(prev[0]);
-            a.observations.extend(prev.iter().map(|&x| x as f32));
+            a.observations.extend_from_slice(&prev);
             a.actions.extend([v[8] as f32, v[9] as f32, v[10] as f32]);
             a.applied_actions.extend([v[8], v[9], v[10]]);
             a.step.push(rows as i64);
@@ -213,13 +259,14 @@ fn add_episode(
             a.terminals.push(false);
             a.timeouts.push(false);
             a.exited.push(false);
+            a.spec_index.push(spec_index as i64);
             reward = v[11];
         } else {
             reward += v[11];
         }
         in_decision += 1;
         if in_decision == k {
-            a.next_observations.extend(next.iter().map(|&x| x as f32));
+            a.next_observations.extend_from_slice(&next);
             a.rewards.push(reward as f32);
             in_decision = 0;
         }
@@ -228,7 +275,7 @@ fn add_episode(
     }
     if in_decision > 0 {
         // The last decision, cut short by the episode's end.
-        a.next_observations.extend(prev.iter().map(|&x| x as f32));
+        a.next_observations.extend_from_slice(&prev);
         a.rewards.push(reward as f32);
     }
     if rows != summary.steps {
