@@ -1,6 +1,6 @@
 """Environment steps per second from Python: one `VesselNavEnv`, and `VesselNavVectorEnv`s.
 
-    python python/bench.py [--steps N] [--sizes 1,64]
+    python python/bench.py [--steps N] [--sizes 1,64] [--decision-steps K]
 
 Default spec (the paper's tube, no gradient beyond a constant command), episodes of 3 s
 (15,000 steps) so resets are rare. The figures depend on the machine's load: say so when
@@ -21,8 +21,8 @@ import numpy as np  # noqa: E402
 import endonav  # noqa: E402
 
 
-def bench_single(steps: int) -> float:
-    env = endonav.VesselNavEnv()
+def bench_single(steps: int, control_dt=None) -> float:
+    env = endonav.VesselNavEnv(control_dt=control_dt)
     env.reset(seed=0)
     a = np.array([-0.05, 0.0, 0.0522])
     t0 = time.perf_counter()
@@ -33,8 +33,8 @@ def bench_single(steps: int) -> float:
     return steps / (time.perf_counter() - t0)
 
 
-def bench_vector(n: int, steps: int) -> float:
-    venv = endonav.VesselNavVectorEnv(num_envs=n)
+def bench_vector(n: int, steps: int, control_dt=None) -> float:
+    venv = endonav.VesselNavVectorEnv(num_envs=n, control_dt=control_dt)
     venv.reset(seed=0)
     a = np.tile([-0.05, 0.0, 0.0522], (n, 1))
     calls = max(1, steps // n)
@@ -48,11 +48,26 @@ def main():
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--steps", type=int, default=200_000)
     p.add_argument("--sizes", default="1,64")
+    p.add_argument(
+        "--decision-steps",
+        type=int,
+        default=0,
+        help="also measure decisions/s at control_dt = K dt (env steps of K physics steps each)",
+    )
     args = p.parse_args()
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
     print(f"VesselNavEnv:             {bench_single(args.steps // 4):>10,.0f} steps/s")
     for n in (int(s) for s in args.sizes.split(",")):
         print(f"VesselNavVectorEnv({n:>3}): {bench_vector(n, args.steps):>10,.0f} steps/s")
+    k = args.decision_steps
+    if k > 1:
+        cdt = k * endonav.VesselNavEnv().dt
+        # The same physics per second would give 1/k as many decisions: the ratio shows the
+        # per-call overhead saved.
+        print(f"control_dt = {k} dt ({cdt:g} s), decisions/s (each {k} physics steps):")
+        print(f"VesselNavEnv:             {bench_single(args.steps // 4 // k, cdt):>10,.0f} decisions/s")
+        for n in (int(s) for s in args.sizes.split(",")):
+            print(f"VesselNavVectorEnv({n:>3}): {bench_vector(n, args.steps // k, cdt):>10,.0f} decisions/s")
 
 
 if __name__ == "__main__":

@@ -81,7 +81,11 @@ struct Arrays {
 /// after `reset(seed)`), `next_observations[k]` from row k, so at a time-out the next
 /// observation is the true last state. `terminals` is set on the last transition of an episode
 /// that reached the target, `timeouts` on the last of one that was truncated (time limit or
-/// left the vessel); never both.
+/// left the vessel); never both. With `task.control_dt` set, a transition is a decision: its
+/// `control_dt / dt` rows (fewer for the last), the action of its first, the sum of their
+/// rewards, the observation before the first and after the last. `infos/applied_actions`
+/// keeps the actions in f64, `infos/spec_index` indexes `specs`, the distinct `spec.toml`
+/// texts.
 pub fn export_npz(episodes: &[(i64, PathBuf)], out: &Path) -> Result<ExportSummary, ExportError> {
     export_npz_as(episodes, out, ObsDtype::F32)
 }
