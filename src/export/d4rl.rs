@@ -29,11 +29,35 @@ const COLUMNS: [&str; 12] = [
     "t", "x", "y", "z", "v_x", "v_y", "v_z", "v_fluid", "grad_bx", "grad_by", "grad_bz", "reward",
 ];
 
+/// The element type of `observations` and `next_observations`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ObsDtype {
+    /// float32 (the default: what learners take).
+    #[default]
+    F32,
+    /// float64: the environment's values exactly (`VesselNavEnv(dtype=numpy.float64)`).
+    F64,
+}
+
+impl std::str::FromStr for ObsDtype {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "float32" => Ok(Self::F32),
+            "float64" => Ok(Self::F64),
+            other => Err(format!("dtype `{other}`: expected float32 or float64")),
+        }
+    }
+}
+
 #[derive(Default)]
 struct Arrays {
-    observations: Vec<f32>,
-    next_observations: Vec<f32>,
+    observations: Vec<f64>,
+    next_observations: Vec<f64>,
     actions: Vec<f32>,
+    /// The applied gradients exactly \[T/m\] (`infos/applied_actions`).
+    applied_actions: Vec<f64>,
     rewards: Vec<f32>,
     terminals: Vec<bool>,
     timeouts: Vec<bool>,
@@ -42,6 +66,10 @@ struct Arrays {
     episode_id: Vec<i64>,
     seed: Vec<i64>,
     exited: Vec<bool>,
+    /// Index into `specs` of each transition's episode.
+    spec_index: Vec<i64>,
+    /// The distinct `spec.toml` texts, in order of first appearance.
+    specs: Vec<String>,
 }
 
 /// Exports the run folders `episodes` (`(episode id, folder)`, each with `summary.json`,
@@ -53,8 +81,21 @@ struct Arrays {
 /// after `reset(seed)`), `next_observations[k]` from row k, so at a time-out the next
 /// observation is the true last state. `terminals` is set on the last transition of an episode
 /// that reached the target, `timeouts` on the last of one that was truncated (time limit or
-/// left the vessel); never both.
+/// left the vessel); never both. With `task.control_dt` set, a transition is a decision: its
+/// `control_dt / dt` rows (fewer for the last), the action of its first, the sum of their
+/// rewards, the observation before the first and after the last. `infos/applied_actions`
+/// keeps the actions in f64, `infos/spec_index` indexes `specs`, the distinct `spec.toml`
+/// texts.
 pub fn export_npz(episodes: &[(i64, PathBuf)], out: &Path) -> Result<ExportSummary, ExportError> {
+    export_npz_as(episodes, out, ObsDtype::F32)
+}
+
+/// [`export_npz`] with the observations in `dtype`.
+pub fn export_npz_as(
+    episodes: &[(i64, PathBuf)],
+    out: &Path,
+    dtype: ObsDtype,
+) -> Result<ExportSummary, ExportError> {
     let mut a = Arrays::default();
     let mut models: HashMap<String, Arc<Model>> = HashMap::new();
     for (id, dir) in episodes {
@@ -62,17 +103,22 @@ pub fn export_npz(episodes: &[(i64, PathBuf)], out: &Path) -> Result<ExportSumma
     }
     let n = a.rewards.len();
     let mut w = NpzWriter::create(out)?;
-    w.add(
-        "observations",
-        &npy::f32_array(&[n, OBS_DIM], &a.observations),
-    )?;
+    let obs = |v: &[f64]| match dtype {
+        ObsDtype::F32 => {
+            let v: Vec<f32> = v.iter().map(|&x| x as f32).collect();
+            npy::f32_array(&[n, OBS_DIM], &v)
+        }
+        ObsDtype::F64 => npy::f64_matrix(&[n, OBS_DIM], v),
+    };
+    w.add("observations", &obs(&a.observations))?;
     w.add("actions", &npy::f32_array(&[n, 3], &a.actions))?;
     w.add("rewards", &npy::f32_array(&[n], &a.rewards))?;
     w.add("terminals", &npy::bool_array(&a.terminals))?;
     w.add("timeouts", &npy::bool_array(&a.timeouts))?;
+    w.add("next_observations", &obs(&a.next_observations))?;
     w.add(
-        "next_observations",
-        &npy::f32_array(&[n, OBS_DIM], &a.next_observations),
+        "infos/applied_actions",
+        &npy::f64_matrix(&[n, 3], &a.applied_actions),
     )?;
     w.add("infos/t", &npy::f64_array(&a.t))?;
     w.add("infos/step", &npy::i64_array(&a.step))?;
@@ -83,6 +129,9 @@ pub fn export_npz(episodes: &[(i64, PathBuf)], out: &Path) -> Result<ExportSumma
         "infos/observation_names",
         &npy::str_array(&OBSERVATION_NAMES),
     )?;
+    w.add("infos/spec_index", &npy::i64_array(&a.spec_index))?;
+    let specs: Vec<&str> = a.specs.iter().map(String::as_str).collect();
+    w.add("specs", &npy::str_array(&specs))?;
     w.commit()?;
     Ok(ExportSummary {
         episodes: episodes.len(),
@@ -143,8 +192,15 @@ fn add_episode(
                 Model::compile(&spec)
                     .map_err(|e| ExportError::invalid(&spec_path, e.to_string()))?,
             );
-            models.insert(spec_text, m.clone());
+            models.insert(spec_text.clone(), m.clone());
             m
+        }
+    };
+    let spec_index = match a.specs.iter().position(|s| *s == spec_text) {
+        Some(i) => i,
+        None => {
+            a.specs.push(spec_text.clone());
+            a.specs.len() - 1
         }
     };
     // The start state exactly as the episode saw it.
@@ -177,7 +233,12 @@ fn add_episode(
             COLUMNS.join(",")
         )));
     }
+    // Physics steps per decision: one transition per decision, its reward the sum of its
+    // rows' (in order, as `Simulation::step_decision` sums them).
+    let k = model.task().decision_steps;
     let mut rows = 0u64;
+    let mut in_decision = 0u64;
+    let mut reward = 0.0f64;
     let mut record = csv::StringRecord::new();
     let mut v = [0.0f64; 12];
     while r.read_record(&mut record).map_err(|e| bad(e.to_string()))? {
@@ -191,19 +252,35 @@ fn add_episode(
         let vel = Vec3::new(v[4], v[5], v[6]);
         let g = Vec3::new(v[8], v[9], v[10]);
         let next = row_observation(&model, v[0], &p, &vel, v[7], &g, &target);
-        a.t.push(prev[0]);
-        a.observations.extend(prev.iter().map(|&x| x as f32));
-        a.next_observations.extend(next.iter().map(|&x| x as f32));
-        a.actions.extend([v[8] as f32, v[9] as f32, v[10] as f32]);
-        a.rewards.push(v[11] as f32);
-        a.step.push(rows as i64);
-        a.episode_id.push(id);
-        a.seed.push(summary.seed as i64);
-        a.terminals.push(false);
-        a.timeouts.push(false);
-        a.exited.push(false);
+        if in_decision == 0 {
+            a.t.push(prev[0]);
+            a.observations.extend_from_slice(&prev);
+            a.actions.extend([v[8] as f32, v[9] as f32, v[10] as f32]);
+            a.applied_actions.extend([v[8], v[9], v[10]]);
+            a.step.push(rows as i64);
+            a.episode_id.push(id);
+            a.seed.push(summary.seed as i64);
+            a.terminals.push(false);
+            a.timeouts.push(false);
+            a.exited.push(false);
+            a.spec_index.push(spec_index as i64);
+            reward = v[11];
+        } else {
+            reward += v[11];
+        }
+        in_decision += 1;
+        if in_decision == k {
+            a.next_observations.extend_from_slice(&next);
+            a.rewards.push(reward as f32);
+            in_decision = 0;
+        }
         prev = next;
         rows += 1;
+    }
+    if in_decision > 0 {
+        // The last decision, cut short by the episode's end.
+        a.next_observations.extend_from_slice(&prev);
+        a.rewards.push(reward as f32);
     }
     if rows != summary.steps {
         return Err(bad(format!(
