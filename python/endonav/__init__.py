@@ -5,19 +5,24 @@
   (`gymnasium.make_vec("endonav/VesselNav-v0", num_envs=N, vectorization_mode="vector_entry_point")`);
 - `endonav.datasets`: Minari datasets from our `.npz` export or recorded from the environment.
 
-The observation vector is documented in `docs/python.md` (`OBSERVATION_NAMES`).
+The observation vector is documented in `docs/python.md` (`OBSERVATION_NAMES`, and a
+characteristic scale of each component, `OBSERVATION_SCALE`). Workers that have not imported
+the package can name the environment `"endonav:endonav/VesselNav-v0"` (`ENV_ID_WITH_MODULE`):
+Gymnasium imports `endonav` first, which registers it.
 """
 
 import gymnasium
 
 from . import _endonav
 from ._endonav import OBS_DIM, SimulationError, scenarios
-from .env import OBSERVATION_NAMES, VesselNavEnv
+from .env import OBSERVATION_NAMES, OBSERVATION_SCALE, VesselNavEnv
 from .vector import VesselNavVectorEnv
 
 __version__ = _endonav.__version__
 
 ENV_ID = "endonav/VesselNav-v0"
+#: The id with its module prefix: `gymnasium.make` imports `endonav` before looking it up.
+ENV_ID_WITH_MODULE = "endonav:" + ENV_ID
 
 if ENV_ID not in gymnasium.registry:
     gymnasium.register(
@@ -29,8 +34,10 @@ if ENV_ID not in gymnasium.registry:
 
 __all__ = [
     "ENV_ID",
+    "ENV_ID_WITH_MODULE",
     "OBS_DIM",
     "OBSERVATION_NAMES",
+    "OBSERVATION_SCALE",
     "SimulationError",
     "VesselNavEnv",
     "VesselNavVectorEnv",

@@ -13,7 +13,7 @@ from typing import Any, Callable, Iterable, List, Optional
 import numpy as np
 from gymnasium import spaces
 
-from .env import OBSERVATION_NAMES, VesselNavEnv
+from .env import OBSERVATION_NAMES, OBSERVATION_SCALE, VesselNavEnv
 
 #: The keys the `.npz` export writes (D4RL's), all of them needed by the converter.
 NPZ_KEYS = ("observations", "actions", "rewards", "terminals", "timeouts", "next_observations")
@@ -109,7 +109,7 @@ def npz_to_minari(
         import gymnasium
 
         env = dataclasses.replace(gymnasium.spec("endonav/VesselNav-v0"), kwargs=dict(env_kwargs))
-    return minari.create_dataset_from_buffers(
+    ds = minari.create_dataset_from_buffers(
         dataset_id=dataset_id,
         buffer=buffers,
         env=env,
@@ -119,6 +119,16 @@ def npz_to_minari(
         observation_space=obs_space,
         action_space=act_space,
     )
+    return with_scales(ds)
+
+
+def with_scales(ds):
+    """`ds` with `observation_names` and `observation_scale` (`OBSERVATION_SCALE`, the env's
+    `metadata` and the `.npz`'s `infos/observation_scale` alike) added to its metadata."""
+    ds.storage.update_metadata(
+        {"observation_names": list(OBSERVATION_NAMES), "observation_scale": OBSERVATION_SCALE.tolist()}
+    )
+    return ds
 
 
 def _description(path) -> str:
@@ -159,7 +169,7 @@ def record(
         description=description or "endonav VesselNav-v0 episodes recorded with minari.DataCollector",
     )
     env.close()
-    return ds
+    return with_scales(ds)
 
 
-__all__ = ["NPZ_KEYS", "VesselNavEnv", "npz_episodes", "npz_to_minari", "record"]
+__all__ = ["NPZ_KEYS", "VesselNavEnv", "npz_episodes", "npz_to_minari", "record", "with_scales"]

@@ -12,6 +12,11 @@ from . import _endonav, _spec
 
 OBS_DIM = _endonav.OBS_DIM
 OBSERVATION_NAMES = tuple(_endonav.observation_names())
+#: A characteristic scale of each observation component, in its unit (`docs/python.md`,
+#: `endonav::task::OBSERVATION_SCALE`): `obs / OBSERVATION_SCALE` is of order one on the
+#: paper's task; `normalize=True` returns exactly that. Read-only.
+OBSERVATION_SCALE = np.array(_endonav.observation_scale(), dtype=np.float64)
+OBSERVATION_SCALE.flags.writeable = False
 SEED_BOUND = 2**63 - 1
 
 
@@ -31,6 +36,11 @@ def currents_space(max_currents) -> spaces.Box:
     return spaces.Box(-high, high, dtype=np.float64)
 
 
+def with_scales(base: dict) -> dict:
+    """`base` with the observation's names and scales (the same as the datasets' metadata)."""
+    return dict(base, observation_names=OBSERVATION_NAMES, observation_scale=tuple(OBSERVATION_SCALE.tolist()))
+
+
 def episode_seed(rng: np.random.Generator) -> int:
     """The simulator seed of an episode reset without an explicit seed."""
     return int(rng.integers(0, SEED_BOUND))
@@ -46,8 +56,15 @@ class VesselNavEnv(gym.Env):
     - observation: the vector of `endonav::task::Observation::vector` (see `OBSERVATION_NAMES` and
       `docs/python.md`), the same as the `.npz` export writes;
     - reward: eq. 26 (5000·Δd − 1e6·‖F_c‖, +5000 on reaching the target);
-    - terminated: the target was reached; truncated: `task.duration` elapsed or the robot left
-      the vessel (no TimeLimit wrapper is needed).
+    - terminated: the target was reached (or the robot left the vessel with `[task] exit =
+      "terminate"`); truncated: `task.duration` elapsed or the robot left the vessel (no
+      TimeLimit wrapper is needed);
+    - `normalize=True`: observations divided by `OBSERVATION_SCALE`; `reward_scale`: a factor
+      on every reward (`docs/python.md` recommends settings).
+
+    It pickles: `pickle.loads(pickle.dumps(env))` is re-created from its constructor arguments
+    and, mid-episode, reset with the episode's seed and stepped through the episode's actions
+    again, so the copy steps exactly as the original (the random generator is carried along).
 
     Spec arguments lay over the defaults in the order of `endonav run`: `scenario` preset ←
     `spec_file` ← `spec` (TOML text, dict or path) ← `anatomy`, `obstacles`, `target`, `start`,
@@ -55,7 +72,7 @@ class VesselNavEnv(gym.Env):
     that episode; any other key rebuilds the simulator with those layers added.
     """
 
-    metadata = {"render_modes": []}
+    metadata = with_scales({"render_modes": []})
 
     def __init__(
         self,
@@ -68,12 +85,29 @@ class VesselNavEnv(gym.Env):
         start: Any = None,
         duration: Optional[float] = None,
         render_mode: Optional[str] = None,
+        normalize: bool = False,
+        reward_scale: float = 1.0,
     ):
         if render_mode is not None:
             raise ValueError(f"render_mode {render_mode!r}: this environment does not render")
+        self._kwargs = dict(
+            scenario=scenario,
+            spec=spec,
+            spec_file=spec_file,
+            anatomy=anatomy,
+            obstacles=obstacles,
+            target=target,
+            start=start,
+            duration=duration,
+            normalize=normalize,
+            reward_scale=reward_scale,
+        )
         self.render_mode = render_mode
+        self.normalize = bool(normalize)
+        self.reward_scale = float(reward_scale)
         self._scenario = scenario
         self._layers = _spec.layers(spec, spec_file, anatomy, obstacles, target, start, duration)
+        self._extra: list = []  # layers added by reset options
         self._sim = _endonav.Sim(scenario, self._layers)
         self.max_gradient = self._sim.max_gradient
         self.dt = self._sim.dt
@@ -83,8 +117,9 @@ class VesselNavEnv(gym.Env):
             self.action_space = currents_space(self._sim.max_currents)
         else:
             self.action_space = action_space(self.max_gradient)
-        self._obs = np.zeros(OBS_DIM)
         self.episode_seed: Optional[int] = None
+        self._target: Optional[list] = None  # this episode's target option [m]
+        self._actions: list = []  # this episode's actions, for pickling
 
     @property
     def spec_toml(self) -> str:
@@ -113,10 +148,17 @@ class VesselNavEnv(gym.Env):
                 )
                 if options:
                     raise ValueError(f"unknown reset options {sorted(options)}")
+                self._extra = extra
                 self._sim = _endonav.Sim(self._scenario, self._layers + extra)
         self.episode_seed = seed if seed is not None else episode_seed(self.np_random)
-        self._obs = np.array(self._sim.reset(self.episode_seed, target))
-        return self._obs.copy(), {"episode_seed": self.episode_seed}
+        self._target = None if target is None else list(target)
+        self._actions = []
+        obs = self._observe(self._sim.reset(self.episode_seed, self._target))
+        return obs, {"episode_seed": self.episode_seed}
+
+    def _observe(self, obs: list) -> np.ndarray:
+        o = np.array(obs)
+        return o / OBSERVATION_SCALE if self.normalize else o
 
     def step(self, action):
         if self.actuation_mode == "currents":
@@ -125,10 +167,42 @@ class VesselNavEnv(gym.Env):
         else:
             a = np.asarray(action, dtype=np.float64).reshape(3).tolist()
             out = self._sim.step(a)
+        self._actions.append(a)
         obs, reward, terminated, truncated, exited, d_target, f_contact = out
-        self._obs = np.array(obs)
+        if self.reward_scale != 1.0:
+            reward *= self.reward_scale
         info = {"d_target": d_target, "contact_force": f_contact, "exited": exited}
-        return self._obs.copy(), reward, terminated, truncated, info
+        return self._observe(obs), reward, terminated, truncated, info
+
+    def __getstate__(self) -> dict:
+        # What re-creates the environment: its arguments, the layers of reset options, the
+        # generators, and the episode (seed, target option, actions) to replay.
+        return {
+            "kwargs": self._kwargs,
+            "extra": self._extra,
+            "spec": getattr(self, "spec", None),
+            "np_random": self._np_random,
+            "np_random_seed": self._np_random_seed,
+            "episode": None if self.episode_seed is None else (self.episode_seed, self._target, self._actions),
+        }
+
+    def __setstate__(self, state: dict) -> None:
+        self.__init__(**state["kwargs"])
+        if state["spec"] is not None:
+            self.spec = state["spec"]
+        self._np_random = state["np_random"]
+        self._np_random_seed = state["np_random_seed"]
+        if state["extra"]:
+            self._extra = state["extra"]
+            self._sim = _endonav.Sim(self._scenario, self._layers + self._extra)
+        if state["episode"] is not None:
+            seed, target, actions = state["episode"]
+            self.episode_seed, self._target = seed, target
+            self._sim.reset(seed, target)
+            step = self._sim.step_currents if self.actuation_mode == "currents" else self._sim.step
+            for a in actions:
+                step(a)
+            self._actions = list(actions)
 
     def state(self) -> dict:
         """Position [m], velocity [m/s], applied gradient [T/m], target [m], time [s]."""

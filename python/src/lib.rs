@@ -5,20 +5,21 @@
 //! for `endonav.VesselNavVectorEnv`). The observation is `endonav::task::Observation::vector` —
 //! the very vector the `.npz` export writes — so environment and datasets agree.
 //!
-//! Arrays cross the boundary as little-endian f64 `bytes` (wrapped by `numpy.frombuffer` on the
-//! Python side), which keeps the module free of the numpy C API and abi3-compatible.
+//! Arrays cross the boundary as little-endian f64 `bytearray`s (wrapped by `numpy.frombuffer` on
+//! the Python side, writable because a `bytearray` is), which keeps the module free of the numpy
+//! C API and abi3-compatible.
 
 use std::sync::Arc;
 
 use endonav::actuation::{Action, Currents};
 use endonav::math::Vec3;
 use endonav::spec::Layer;
-use endonav::task::{OBS_DIM, OBSERVATION_NAMES, Scenario};
+use endonav::task::{OBS_DIM, OBSERVATION_NAMES, OBSERVATION_SCALE, Scenario};
 use endonav::{Model, Simulation, Spec, StepOutcome};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyBytes;
+use pyo3::types::PyByteArray;
 use rayon::prelude::*;
 
 create_exception!(
@@ -110,12 +111,12 @@ fn step_error(e: endonav::error::StepError) -> PyErr {
     SimulationError::new_err(e.to_string())
 }
 
-fn f64_bytes<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyBytes> {
+fn f64_bytes<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyByteArray> {
     let mut b = Vec::with_capacity(v.len() * 8);
     for x in v {
         b.extend_from_slice(&x.to_le_bytes());
     }
-    PyBytes::new(py, &b)
+    PyByteArray::new(py, &b)
 }
 
 fn read_f64(bytes: &[u8], n: usize, what: &str) -> PyResult<Vec<f64>> {
@@ -298,14 +299,15 @@ impl VecSim {
         self.sims.len()
     }
 
-    /// Resets every simulation with its seed; returns the observations (bytes, n × OBS_DIM f64).
+    /// Resets every simulation with its seed; returns the observations (bytearray, n × OBS_DIM
+    /// f64).
     #[pyo3(signature = (seeds, target=None))]
     fn reset<'py>(
         &mut self,
         py: Python<'py>,
         seeds: Vec<u64>,
         target: Option<[f64; 3]>,
-    ) -> PyResult<Bound<'py, PyBytes>> {
+    ) -> PyResult<Bound<'py, PyByteArray>> {
         if seeds.len() != self.sims.len() {
             return Err(PyValueError::new_err(format!(
                 "{} seeds for {} environments",
@@ -328,7 +330,7 @@ impl VecSim {
 
     /// Steps every simulation: `actions` are n × 3 f64 bytes \[T/m\]; `reset_seeds`, if given,
     /// has one entry per simulation, `None` or the seed to reset it with instead of stepping.
-    /// Returns `(obs, rewards, terminated, truncated)` as bytes (f64, f64, u8, u8).
+    /// Returns `(obs, rewards, terminated, truncated)` as bytearrays (f64, f64, u8, u8).
     #[pyo3(signature = (actions, reset_seeds=None))]
     #[allow(clippy::type_complexity)]
     fn step<'py>(
@@ -337,10 +339,10 @@ impl VecSim {
         actions: &[u8],
         reset_seeds: Option<Vec<Option<u64>>>,
     ) -> PyResult<(
-        Bound<'py, PyBytes>,
-        Bound<'py, PyBytes>,
-        Bound<'py, PyBytes>,
-        Bound<'py, PyBytes>,
+        Bound<'py, PyByteArray>,
+        Bound<'py, PyByteArray>,
+        Bound<'py, PyByteArray>,
+        Bound<'py, PyByteArray>,
     )> {
         let n = self.sims.len();
         let a = read_f64(actions, n * 3, "actions")?;
@@ -409,9 +411,41 @@ impl VecSim {
         Ok((
             f64_bytes(py, &self.obs),
             f64_bytes(py, &self.rewards),
-            PyBytes::new(py, &self.terminated),
-            PyBytes::new(py, &self.truncated),
+            PyByteArray::new(py, &self.terminated),
+            PyByteArray::new(py, &self.truncated),
         ))
+    }
+
+    /// The single environment's step info of every simulation, from its last physics step:
+    /// `(exited, d_target, contact_force)` as bytearrays (u8, f64 \[m\], f64 \[N\]). Entries of a
+    /// simulation reset by the last `step` call are those of the step before its reset (the
+    /// Python side masks them).
+    #[allow(clippy::type_complexity)]
+    fn infos<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> (
+        Bound<'py, PyByteArray>,
+        Bound<'py, PyByteArray>,
+        Bound<'py, PyByteArray>,
+    ) {
+        let n = self.sims.len();
+        let (mut exited, mut d, mut f) = (
+            Vec::with_capacity(n),
+            Vec::with_capacity(n * 8),
+            Vec::with_capacity(n * 8),
+        );
+        for s in &self.sims {
+            let out = s.last_outcome();
+            exited.push(out.exited as u8);
+            d.extend_from_slice(&out.d_target.to_le_bytes());
+            f.extend_from_slice(&out.forces.contact_magnitude().to_le_bytes());
+        }
+        (
+            PyByteArray::new(py, &exited),
+            PyByteArray::new(py, &d),
+            PyByteArray::new(py, &f),
+        )
     }
 
     /// The coil limit \[T/m\].
@@ -425,6 +459,13 @@ impl VecSim {
 #[pyfunction]
 fn observation_names() -> Vec<&'static str> {
     OBSERVATION_NAMES.to_vec()
+}
+
+/// A characteristic scale of each observation component, in its unit
+/// (`endonav::task::OBSERVATION_SCALE`, `docs/python.md`).
+#[pyfunction]
+fn observation_scale() -> Vec<f64> {
+    OBSERVATION_SCALE.to_vec()
 }
 
 /// Writes the D4RL-style `.npz` of a run folder or a batch folder (`endonav export`):
@@ -458,6 +499,7 @@ fn _endonav(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Sim>()?;
     m.add_class::<VecSim>()?;
     m.add_function(wrap_pyfunction!(observation_names, m)?)?;
+    m.add_function(wrap_pyfunction!(observation_scale, m)?)?;
     m.add_function(wrap_pyfunction!(scenarios, m)?)?;
     m.add_function(wrap_pyfunction!(export_npz, m)?)?;
     m.add("OBS_DIM", OBS_DIM)?;

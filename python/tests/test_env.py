@@ -158,3 +158,88 @@ def test_leaving_the_vessel_is_terminated_with_exit_terminate_and_truncated_by_d
             if term.any() or trunc.any():
                 break
         assert list(term) == [want_term] * 2 and list(trunc) == [not want_term] * 2, rule
+
+
+def test_normalize_divides_by_the_observation_scale_and_reward_scale_multiplies():
+    # Issue #18 item 2: the same seeded episode raw and scaled; `normalize=True` must be the raw
+    # observation divided by OBSERVATION_SCALE exactly, `reward_scale` the raw reward times it.
+    spec = {"task": {"duration": 0.01, "start": "random", "target": "random"}}
+    raw = endonav.VesselNavEnv(spec=spec)
+    scaled = endonav.VesselNavEnv(spec=spec, normalize=True, reward_scale=2e-4)
+    o, _ = raw.reset(seed=5)
+    n, _ = scaled.reset(seed=5)
+    assert np.array_equal(n, o / endonav.OBSERVATION_SCALE)
+    rng = np.random.default_rng(2)
+    for a in rng.uniform(-0.3, 0.3, size=(50, 3)):
+        o, r, te, tr, info = raw.step(a)
+        n, rn, ten, trn, info_n = scaled.step(a)
+        assert np.array_equal(n, o / endonav.OBSERVATION_SCALE)
+        assert rn == r * 2e-4 and (te, tr) == (ten, trn) and info == info_n
+    # The scales are the ones the env's metadata (and the datasets', test_minari.py) carry; the
+    # vessel radius of Table I (D = 3 mm) scales the lumen radius, the coil limit (1 T/m) the
+    # gradient: the normalised lumen radius of the paper's tube is 1, a full gradient 1.
+    assert raw.metadata["observation_scale"] == tuple(endonav.OBSERVATION_SCALE)
+    assert n[18] == 1.0 and endonav.OBSERVATION_SCALE[8] == 1.0
+    with pytest.raises(ValueError):
+        endonav.OBSERVATION_SCALE[0] = 1.0  # read-only
+
+
+def _rollout(env, actions):
+    out = []
+    for a in actions:
+        obs, r, te, tr, info = env.step(a)
+        out.append((obs, r, te, tr, info))
+        if te or tr:
+            out.append(("reset", *env.reset()))
+    return out
+
+
+def test_a_pickled_env_steps_identically_mid_episode():
+    # Issue #18 item 3: the copy is re-created from its arguments and replays the episode from
+    # its seed; it must then step bit for bit as the original, through the next (unseeded)
+    # reset, whose episode seed both draw from the same carried generator. Reset options that
+    # rebuild the model (here a shorter duration: 20 steps) are carried too.
+    import pickle
+
+    env = gym.make(endonav.ENV_ID, spec={"task": {"start": "random", "target": "random"}}, normalize=True)
+    env.reset(seed=21, options={"duration": 0.004})
+    rng = np.random.default_rng(4)
+    before = rng.uniform(-0.3, 0.3, size=(13, 3))
+    after = rng.uniform(-0.3, 0.3, size=(30, 3))
+    _rollout(env, before)
+    copy = pickle.loads(pickle.dumps(env))
+    a, b = _rollout(env, after), _rollout(copy, after)
+    assert any(isinstance(x[0], str) for x in a), "the 20-step episode ended and was reset"
+    for x, y in zip(a, b):
+        assert len(x) == len(y)
+        for u, v in zip(x, y):
+            assert np.array_equal(u, v) if isinstance(u, np.ndarray) else u == v
+    # A fresh env pickles too (nothing to replay).
+    fresh = pickle.loads(pickle.dumps(endonav.VesselNavEnv(spec=SHORT)))
+    assert fresh.reset(seed=0)[0][11] == pytest.approx(0.44, abs=1e-12)
+
+
+def test_the_datasets_carry_the_same_scales(tmp_path, endonav_cli, monkeypatch):
+    # Issue #18 item 2: one set of scales in the env's metadata, the `.npz` export
+    # (`infos/observation_scale`) and the Minari dataset's metadata.
+    minari = pytest.importorskip("minari")
+    from endonav import datasets
+
+    monkeypatch.setenv("MINARI_DATASETS_PATH", str(tmp_path / "minari"))
+    endonav_cli("run", "--spec", _short_spec(tmp_path), "--seed", 1, "--out", tmp_path / "run")
+    npz = tmp_path / "run.npz"
+    endonav._endonav.export_npz(str(tmp_path / "run"), str(npz))
+    with np.load(npz) as z:
+        assert z["infos/observation_scale"].dtype == np.float64
+        assert np.array_equal(z["infos/observation_scale"], endonav.OBSERVATION_SCALE)
+    datasets.npz_to_minari(npz, "endonav/scales-v0")
+    meta = minari.load_dataset("endonav/scales-v0").storage.metadata
+    assert meta["observation_scale"] == list(endonav.OBSERVATION_SCALE)
+    assert meta["observation_names"] == list(endonav.OBSERVATION_NAMES)
+    assert endonav.VesselNavVectorEnv.metadata["observation_scale"] == tuple(endonav.OBSERVATION_SCALE)
+
+
+def _short_spec(tmp_path):
+    spec = tmp_path / "spec.toml"
+    spec.write_text("[task]\nduration = 0.01\n")
+    return spec

@@ -13,7 +13,7 @@ use crate::model::Model;
 use crate::run::Summary;
 use crate::sim::Simulation;
 use crate::spec::Spec;
-use crate::task::{OBS_DIM, OBSERVATION_NAMES, Observation};
+use crate::task::{OBS_DIM, OBSERVATION_NAMES, OBSERVATION_SCALE, Observation};
 
 /// What was exported.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -82,6 +82,10 @@ pub fn export_npz(episodes: &[(i64, PathBuf)], out: &Path) -> Result<ExportSumma
     w.add(
         "infos/observation_names",
         &npy::str_array(&OBSERVATION_NAMES),
+    )?;
+    w.add(
+        "infos/observation_scale",
+        &npy::f64_array(&OBSERVATION_SCALE),
     )?;
     w.commit()?;
     Ok(ExportSummary {

@@ -21,4 +21,6 @@ pub use episode::{Judgement, Task, Transition};
 pub use observation::{OBS_DIM, OBSERVATION_NAMES, Observation};
 pub use points::{PointChoice, Stream, along_inlet, along_longest_path, random_draw, random_point};
 pub use presets::{SCENARIOS, Scenario};
+
+pub use observation::OBSERVATION_SCALE;
 pub use reward::reward;

@@ -64,6 +64,27 @@ pub const OBSERVATION_NAMES: [&str; OBS_DIM] = [
     "wall_gap_m",
 ];
 
+/// A characteristic scale of each observation component, in its unit (`docs/python.md`):
+/// dividing the vector by it gives values of order one on the paper's task. The Python
+/// package's `OBSERVATION_SCALE`, its `normalize` option and the datasets' metadata use these.
+///
+/// Each is a default of the spec (the paper's Table I and Section IV), fixed here so that one
+/// set of scales serves every spec:
+/// - time: the default episode, `task.duration` = 5 s;
+/// - x, and the target's x offset and distance: the tube length, `anatomy.length` = 0.5 m;
+/// - y, z, their target offsets and the lumen radius: the vessel radius, `anatomy.diameter`/2
+///   = 1.5 mm;
+/// - velocities and the fluid speed: the mean blood speed, `flow.v_mean` = 0.1 m/s (also the
+///   autopilot's cruising speed);
+/// - the applied gradient: the coil limit, `actuation.max_gradient` = 1 T/m (the action's
+///   bound);
+/// - the centerline tangent: 1 (a unit vector);
+/// - the wall gap: the robot radius, `robot.radius` = 250 µm (the range of the near-wall laws).
+pub const OBSERVATION_SCALE: [Real; OBS_DIM] = [
+    5.0, 0.5, 1.5e-3, 1.5e-3, 0.1, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0, 0.5, 1.5e-3, 1.5e-3, 0.5, 1.0,
+    1.0, 1.0, 1.5e-3, 250e-6,
+];
+
 impl Observation {
     /// The observation vector ([`OBSERVATION_NAMES`]) in `anatomy`: the gap is the one the
     /// step computed; tangent and lumen radius are those of the nearest centerline point
@@ -106,6 +127,39 @@ mod tests {
     use super::*;
     use crate::geometry::{Wall, WallCache};
     use crate::spec::AnatomySpec;
+
+    #[test]
+    fn the_scales_are_the_spec_defaults_they_cite() {
+        // The expected numbers are the spec's defaults (Table I, Section IV), read from the
+        // spec, not copied: a changed default must change the documented scale with it.
+        let s = crate::spec::Spec::default();
+        let (len, r) = (s.anatomy.length, s.anatomy.diameter / 2.0);
+        let v = s.flow.v_mean;
+        let g = s.actuation.max_gradient;
+        let want = [
+            s.task.duration,
+            len,
+            r,
+            r,
+            v,
+            v,
+            v,
+            v,
+            g,
+            g,
+            g,
+            len,
+            r,
+            r,
+            len,
+            1.0,
+            1.0,
+            1.0,
+            r,
+            s.robot.radius,
+        ];
+        assert_eq!(OBSERVATION_SCALE, want);
+    }
 
     #[test]
     fn derived_features_in_the_default_tube() {
