@@ -52,6 +52,7 @@ class VesselNavVectorEnv(VectorEnv):
         start: Any = None,
         duration: Optional[float] = None,
         render_mode: Optional[str] = None,
+        control_dt: Optional[float] = None,
         normalize: bool = False,
         reward_scale: float = 1.0,
     ):
@@ -67,16 +68,20 @@ class VesselNavVectorEnv(VectorEnv):
             target=target,
             start=start,
             duration=duration,
+            control_dt=control_dt,
             normalize=normalize,
             reward_scale=reward_scale,
         )
         self.render_mode = None
         self.normalize = bool(normalize)
         self.reward_scale = float(reward_scale)
-        layers = _spec.layers(spec, spec_file, anatomy, obstacles, target, start, duration)
+        layers = _spec.layers(spec, spec_file, anatomy, obstacles, target, start, duration, control_dt)
         self._sim = _endonav.VecSim(int(num_envs), scenario, layers)
         self.num_envs = int(num_envs)
         self.max_gradient = self._sim.max_gradient
+        self.dt = self._sim.dt
+        #: One `step` holds each action this long [s] (`[task] control_dt`; = dt unset).
+        self.control_dt = self._sim.control_dt
         self.single_observation_space = observation_space()
         self.single_action_space = action_space(self.max_gradient)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
