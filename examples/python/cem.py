@@ -5,11 +5,12 @@
 A policy that learns on two CPU cores in minutes, with no dependency beyond numpy and the
 package (pillow or matplotlib for the plot and `onnx` for the export, if installed):
 
-- task (`TASK`): the paper's tube; the robot starts on the axis at a random x in [0.2, 0.3] m
-  and must reach the target on the axis at x = 0.15 m, 5–15 cm *upstream*, within 1.5 s;
-  leaving the vessel ends the episode as a failure (`[task] exit = "terminate"`);
-- control at 100 Hz: each action is held for `CONTROL_DT` = 0.01 s, 50 physics steps (the
-  `hold` loop of `evaluate`, an action repeat);
+- task (`TASK`): the paper's tube with the levitation toggle on (Section V-B); the robot starts
+  on the axis at a random x in [0.125, 0.375] m and must reach the target on the axis at
+  x = 0.10 m, 2.5–27.5 cm *upstream*, within 2 s; leaving the vessel ends the episode as a
+  failure (`[task] exit = "terminate"`, `[reward] exit_penalty = 5000`);
+- control at 100 Hz: `[task] control_dt = 0.01` holds each action for 50 physics steps inside
+  the simulator (one env step is one decision, its reward the sum of the 50);
 - observations scaled by `endonav.OBSERVATION_SCALE` (`normalize=True`), rewards (eq. 26) by
   `REWARD_SCALE` = 2e-4 (the target bonus of 5000 becomes 1);
 - policy (`act`): gradient = `ACTION_SCALE` · tanh(W · obs/scale + b) [T/m], 63 parameters;
@@ -45,12 +46,13 @@ TASK = {
         "target": [0.10, 0.0, 1.5e-3],
         "duration": 2.0,
         "exit": "terminate",
+        "control_dt": 0.01,
     },
     "reward": {"exit_penalty": 5000.0},
     "actuation": {"levitation": True},
 }
-#: The control period [s]: 100 Hz, 50 physics steps of 2e-4 s.
-CONTROL_DT = 0.01
+#: The control period [s] (`TASK`'s `control_dt`): 100 Hz, 50 physics steps of 2e-4 s.
+CONTROL_DT = TASK["task"]["control_dt"]
 #: Rewards are multiplied by this (the target bonus 5000 becomes 1).
 REWARD_SCALE = 2e-4
 #: The largest gradient the policy commands per component [T/m] (the coil limit is 1 T/m):
@@ -69,15 +71,6 @@ def make_env(num_envs: int, task: Optional[dict] = None) -> endonav.VesselNavVec
     )
 
 
-def hold_steps(venv: endonav.VesselNavVectorEnv, control_dt: float = CONTROL_DT) -> int:
-    """Physics steps per decision: `control_dt` over the simulator's step."""
-    dt = endonav.VesselNavEnv(spec=TASK).dt
-    k = int(round(control_dt / dt))
-    if k < 1 or abs(k * dt - control_dt) > 1e-9 * control_dt:
-        raise ValueError(f"control_dt {control_dt} s is not a multiple of dt = {dt} s")
-    return k
-
-
 def act(params: np.ndarray, obs: np.ndarray) -> np.ndarray:
     """The gradients [T/m] of policies `params` (n × N_PARAMS) at scaled observations `obs`
     (n × OBS_DIM): ACTION_SCALE · tanh(W · obs + b)."""
@@ -90,26 +83,22 @@ def evaluate(
     venv: endonav.VesselNavVectorEnv,
     policy: Callable[[np.ndarray], np.ndarray],
     seeds: Sequence[int],
-    hold: int,
 ) -> Tuple[np.ndarray, np.ndarray]:
-    """One episode per sub-environment, sub-env i seeded `seeds[i]`, each action of
-    `policy(obs)` (obs: n × OBS_DIM scaled → n × 3 [T/m]) held for `hold` physics steps.
-    Returns each episode's (scaled) return and whether it reached the target."""
+    """One episode per sub-environment, sub-env i seeded `seeds[i]`, one decision of
+    `policy(obs)` (obs: n × OBS_DIM scaled → n × 3 [T/m]) per step. Returns each episode's
+    (scaled) return and whether it reached the target."""
     n = venv.num_envs
     obs, _ = venv.reset(seed=[int(s) for s in seeds])
     alive = np.ones(n, bool)
     returns = np.zeros(n)
     reached = np.zeros(n, bool)
     while alive.any():
-        a = policy(obs)
-        for _ in range(hold):
-            obs, r, term, trunc, info = venv.step(a)
-            returns += np.where(alive, r, 0.0)
-            exited = info.get("exited", np.zeros(n, bool))
-            reached |= alive & term & ~exited
-            alive &= ~(term | trunc)
-            if not alive.any():
-                break
+        obs, r, term, trunc, info = venv.step(policy(obs))
+        # A sub-env whose episode ended is autoreset on the next step: ignore it from then on.
+        returns += np.where(alive, r, 0.0)
+        exited = info.get("exited", np.zeros(n, bool))
+        reached |= alive & term & ~exited
+        alive &= ~(term | trunc)
     return returns, reached
 
 
@@ -118,7 +107,6 @@ def cem_iteration(
     std: np.ndarray,
     venv: endonav.VesselNavVectorEnv,
     seeds: Sequence[int],
-    hold: int,
     rng: np.random.Generator,
     elite_frac: float = 0.25,
     min_std: float = 0.02,
@@ -133,21 +121,21 @@ def cem_iteration(
         raise ValueError(f"{venv.num_envs} sub-environments are not population × {k} seeds")
     cand = mean + std * rng.standard_normal((pop, mean.size))
     params = np.repeat(cand, k, axis=0)
-    returns, _ = evaluate(venv, lambda o: act(params, o), np.tile(seeds, pop), hold)
+    returns, _ = evaluate(venv, lambda o: act(params, o), np.tile(seeds, pop))
     scores = returns.reshape(pop, k).mean(axis=1)
     elite = cand[np.argsort(-scores)[: max(2, int(round(elite_frac * pop)))]]
     return elite.mean(axis=0), np.maximum(elite.std(axis=0), min_std), scores
 
 
-def score(params: np.ndarray, seeds: Sequence[int], hold: int, task: Optional[dict] = None):
+def score(params: np.ndarray, seeds: Sequence[int], task: Optional[dict] = None):
     """Mean return and success rate of one policy over `seeds` (one sub-env per seed)."""
     venv = make_env(len(seeds), task)
     p = np.repeat(params[None, :], len(seeds), axis=0)
-    returns, reached = evaluate(venv, lambda o: act(p, o), seeds, hold)
+    returns, reached = evaluate(venv, lambda o: act(p, o), seeds)
     return float(returns.mean()), float(reached.mean())
 
 
-def baselines(seeds: Sequence[int], hold: int, rng: np.random.Generator) -> dict:
+def baselines(seeds: Sequence[int], rng: np.random.Generator) -> dict:
     """Random actions (uniform in ±ACTION_SCALE per component, redrawn every decision) and no
     action (passive) on `seeds`: (mean return, success rate) each."""
     out = {}
@@ -156,7 +144,7 @@ def baselines(seeds: Sequence[int], hold: int, rng: np.random.Generator) -> dict
         "passive": lambda o: np.zeros((len(o), 3)),
     }.items():
         venv = make_env(len(seeds))
-        returns, reached = evaluate(venv, policy, seeds, hold)
+        returns, reached = evaluate(venv, policy, seeds)
         out[name] = {"mean_return": float(returns.mean()), "success_rate": float(reached.mean())}
     return out
 
@@ -255,7 +243,6 @@ def train(
     population: int,
     train_seeds: Sequence[int],
     test_seeds: Sequence[int],
-    hold: int,
     seed: int = 0,
     log: Callable[[str], None] = print,
 ):
@@ -268,13 +255,15 @@ def train(
     curve = []
     for it in range(iterations + 1):
         if it > 0:
-            mean, std, scores = cem_iteration(mean, std, venv, train_seeds, hold, rng)
-        else:
-            scores = np.full(1, np.nan)
-        test_return, test_success = score(mean, test_seeds, hold)
-        curve.append((it, float(np.nanmean(scores)), float(np.nanmax(scores)), test_return))
+            mean, std, scores = cem_iteration(mean, std, venv, train_seeds, rng)
+        test_return, test_success = score(mean, test_seeds)
+        if it > 0:
+            cand_mean, cand_best = float(scores.mean()), float(scores.max())
+        else:  # the initial (zero) policy
+            cand_mean = cand_best = test_return
+        curve.append((it, cand_mean, cand_best, test_return))
         log(
-            f"iteration {it:3d}: candidates {np.nanmean(scores):8.3f} (best {np.nanmax(scores):8.3f}); "
+            f"iteration {it:3d}: candidates {cand_mean:8.3f} (best {cand_best:8.3f}); "
             f"policy {test_return:8.3f}, {100 * test_success:.0f} % reach the target"
         )
     return mean, np.array(curve)
@@ -290,11 +279,10 @@ def main():
     p.add_argument("--out", default="runs/cem")
     args = p.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    hold = hold_steps(make_env(1))
     train_seeds = list(range(args.train_seeds))
     test_seeds = list(range(1000, 1016))
     t0 = time.perf_counter()
-    params, curve = train(args.iterations, args.population, train_seeds, test_seeds, hold, args.seed)
+    params, curve = train(args.iterations, args.population, train_seeds, test_seeds, args.seed)
     minutes = (time.perf_counter() - t0) / 60
     np.savez(os.path.join(args.out, "policy.npz"), params=params, action_scale=ACTION_SCALE,
              observation_scale=endonav.OBSERVATION_SCALE, control_dt=CONTROL_DT)
@@ -305,7 +293,7 @@ def main():
     exported = export_onnx(params, onnx_path)
     # 100 seeded episodes never seen in training.
     eval_seeds = list(range(10_000, 10_000 + args.eval_episodes))
-    ret, success = score(params, eval_seeds, hold)
+    ret, success = score(params, eval_seeds)
     result = {
         "task": TASK,
         "control_dt_s": CONTROL_DT,
@@ -313,7 +301,7 @@ def main():
         "episodes": len(eval_seeds),
         "seeds": [eval_seeds[0], eval_seeds[-1]],
         "learned": {"mean_return": ret, "success_rate": success},
-        **baselines(eval_seeds, hold, np.random.default_rng(args.seed)),
+        **baselines(eval_seeds, np.random.default_rng(args.seed)),
     }
     with open(os.path.join(args.out, "evaluation.json"), "w") as f:
         json.dump(result, f, indent=1)

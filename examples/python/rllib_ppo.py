@@ -24,18 +24,21 @@ ENV = "endonav:endonav/VesselNav-v0"
 VECTORIZE_MODE = "vector_entry_point"
 
 
-def env_config(duration: float = 1.5) -> dict:
-    """The environment's keyword arguments: the task of examples/python/cem.py (5–15 cm
-    upstream, leaving the vessel a failure), scaled observations and rewards."""
+def env_config(duration: float = 2.0) -> dict:
+    """The environment's keyword arguments: the task of examples/python/cem.py (2.5–27.5 cm
+    upstream at 100 Hz, leaving the vessel a failure), scaled observations and rewards."""
     return {
         "spec": {
             "task": {
                 "start": "random",
-                "random_margin": 0.2,
-                "target": [0.15, 0.0, 1.5e-3],
+                "random_margin": 0.125,
+                "target": [0.10, 0.0, 1.5e-3],
                 "duration": duration,
                 "exit": "terminate",
-            }
+                "control_dt": 0.01,
+            },
+            "reward": {"exit_penalty": 5000.0},
+            "actuation": {"levitation": True},
         },
         "normalize": True,
         "reward_scale": 2e-4,

@@ -13,30 +13,30 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "examples" / "pytho
 import cem  # noqa: E402
 
 # The example's task, cut to 0.2 s (20 decisions at 100 Hz): a tiny budget.
-TINY = {"task": dict(cem.TASK["task"], duration=0.2)}
+TINY = dict(cem.TASK, task=dict(cem.TASK["task"], duration=0.2))
 
 
 def test_one_cem_iteration_improves_the_mean_return_on_fixed_seeds():
-    # From the zero policy (no gradient: the robot sinks onto the floor and pays the contact
-    # penalty), one iteration of 12 candidates × 2 seeded episodes; the refitted mean must score
+    # From the zero policy (no gradient beyond the levitation toggle's: the flow carries the
+    # robot downstream, away from the target), one iteration of 12 candidates × 2 seeded episodes; the refitted mean must score
     # better than the old one on the same seeds. An update that took the worst candidates, or
     # ignored the scores, fails this (tried: reversing the sort order makes it fail).
     seeds = [0, 1]
-    hold = cem.hold_steps(cem.make_env(1, TINY))
-    assert hold == 50, "0.01 s of 2e-4 s steps"
-    before, _ = cem.score(np.zeros(cem.N_PARAMS), seeds, hold, TINY)
+    before, _ = cem.score(np.zeros(cem.N_PARAMS), seeds, TINY)
     venv = cem.make_env(12 * len(seeds), TINY)
+    assert venv.control_dt == pytest.approx(0.01) and venv.control_dt == pytest.approx(50 * venv.dt)
     mean, std, scores = cem.cem_iteration(
-        np.zeros(cem.N_PARAMS), np.full(cem.N_PARAMS, 0.5), venv, seeds, hold, np.random.default_rng(0)
+        np.zeros(cem.N_PARAMS), cem.initial_std(), venv, seeds, np.random.default_rng(0)
     )
-    after, _ = cem.score(mean, seeds, hold, TINY)
+    after, _ = cem.score(mean, seeds, TINY)
     assert scores.shape == (12,) and np.all(std >= 0.02)
     assert after > before, (before, after, np.sort(scores))
 
 
-def test_evaluate_holds_each_action_for_the_control_period_and_stops_at_the_episode_end():
+def test_evaluate_takes_one_decision_per_control_period_and_stops_at_the_episode_end():
     # A policy that counts its calls: 0.2 s at 0.01 s per decision is 20 decisions per episode,
-    # one call per decision for the whole batch; the returns are those of 1000 physics steps.
+    # one call per decision for the whole batch; the returns are those of the single env's 20
+    # decisions (each the sum of 50 physics steps' rewards, `[task] control_dt`).
     calls = []
 
     def policy(obs):
@@ -44,7 +44,7 @@ def test_evaluate_holds_each_action_for_the_control_period_and_stops_at_the_epis
         return np.zeros((len(obs), 3))
 
     venv = cem.make_env(2, TINY)
-    returns, reached = cem.evaluate(venv, policy, [3, 4], 50)
+    returns, reached = cem.evaluate(venv, policy, [3, 4])
     assert len(calls) == 20 and not reached.any()
     env = endonav.VesselNavEnv(spec=TINY, normalize=True, reward_scale=cem.REWARD_SCALE)
     env.reset(seed=3)
@@ -54,7 +54,7 @@ def test_evaluate_holds_each_action_for_the_control_period_and_stops_at_the_epis
         total, k = total + r, k + 1
         if te or tr:
             break
-    assert k == 1000 and returns[0] == pytest.approx(total, rel=1e-12)
+    assert k == 20 and returns[0] == pytest.approx(total, rel=1e-12)
 
 
 def test_the_exported_onnx_policy_computes_the_policy_from_raw_observations(tmp_path, endonav_cli):

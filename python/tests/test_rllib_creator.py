@@ -20,7 +20,7 @@ import sys
 sys.path.insert(0, {str(EXAMPLES)!r})
 import rllib_ppo
 assert "endonav" not in sys.modules, "the example imported endonav itself"
-env = rllib_ppo.make_env(rllib_ppo.env_config(duration=0.02), 4)
+env = rllib_ppo.make_env(rllib_ppo.env_config(duration=0.05), 4)
 import endonav, numpy as np
 assert isinstance(env.unwrapped, endonav.VesselNavVectorEnv), type(env.unwrapped)
 assert env.unwrapped.normalize and env.unwrapped.reward_scale == 2e-4
