@@ -439,9 +439,9 @@ impl VecSim {
     }
 
     /// The single environment's step info of every simulation, from its last physics step:
-    /// `(exited, d_target, contact_force)` as bytearrays (u8, f64 \[m\], f64 \[N\]). Entries of a
-    /// simulation reset by the last `step` call are those of the step before its reset (the
-    /// Python side masks them).
+    /// `(exited, d_target, contact_force)` as bytearrays (u8, f64 \[m\], f64 \[N\]). The entries
+    /// of a simulation that the last `step` call reset carry no step's info (the Python side
+    /// masks them out).
     #[allow(clippy::type_complexity)]
     fn infos<'py>(
         &self,
