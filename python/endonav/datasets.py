@@ -13,7 +13,7 @@ from typing import Any, Callable, Iterable, List, Optional
 import numpy as np
 from gymnasium import spaces
 
-from .env import DEFAULT_DTYPE, OBSERVATION_NAMES, VesselNavEnv, space_dtype
+from .env import DEFAULT_DTYPE, OBSERVATION_NAMES, OBSERVATION_SCALE, VesselNavEnv, space_dtype
 
 #: The keys the `.npz` export writes (D4RL's), all of them needed by the converter.
 NPZ_KEYS = ("observations", "actions", "rewards", "terminals", "timeouts", "next_observations")
@@ -161,6 +161,15 @@ def npz_to_minari(
         action_space=act_space,
     )
     ds.storage.update_metadata({SPECS_KEY: specs})
+    return with_scales(ds)
+
+
+def with_scales(ds):
+    """`ds` with `observation_names` and `observation_scale` (`OBSERVATION_SCALE`, the env's
+    `metadata` and the `.npz`'s `infos/observation_scale` alike) added to its metadata."""
+    ds.storage.update_metadata(
+        {"observation_names": list(OBSERVATION_NAMES), "observation_scale": OBSERVATION_SCALE.tolist()}
+    )
     return ds
 
 
@@ -239,7 +248,7 @@ def record(
         description=description or "endonav VesselNav-v0 episodes recorded with minari.DataCollector",
     )
     env.close()
-    return ds
+    return with_scales(ds)
 
 
-__all__ = ["ENV_SPEC_ID", "NPZ_KEYS", "SPECS_KEY", "VesselNavEnv", "episode_env", "episode_spec", "npz_episodes", "npz_to_minari", "record"]
+__all__ = ["ENV_SPEC_ID", "NPZ_KEYS", "SPECS_KEY", "VesselNavEnv", "episode_env", "episode_spec", "npz_episodes", "npz_to_minari", "record", "with_scales"]

@@ -13,7 +13,7 @@ use crate::model::Model;
 use crate::run::Summary;
 use crate::sim::Simulation;
 use crate::spec::Spec;
-use crate::task::{OBS_DIM, OBSERVATION_NAMES, Observation};
+use crate::task::{OBS_DIM, OBSERVATION_NAMES, OBSERVATION_SCALE, Observation};
 
 /// What was exported.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -132,6 +132,10 @@ pub fn export_npz_as(
     w.add("infos/spec_index", &npy::i64_array(&a.spec_index))?;
     let specs: Vec<&str> = a.specs.iter().map(String::as_str).collect();
     w.add("specs", &npy::str_array(&specs))?;
+    w.add(
+        "infos/observation_scale",
+        &npy::f64_array(&OBSERVATION_SCALE),
+    )?;
     w.commit()?;
     Ok(ExportSummary {
         episodes: episodes.len(),
