@@ -164,11 +164,15 @@ def test_normalize_divides_by_the_observation_scale_and_reward_scale_multiplies(
     # Issue #18 item 2: the same seeded episode raw and scaled; `normalize=True` must be the raw
     # observation divided by OBSERVATION_SCALE exactly, `reward_scale` the raw reward times it.
     spec = {"task": {"duration": 0.01, "start": "random", "target": "random"}}
-    raw = endonav.VesselNavEnv(spec=spec)
-    scaled = endonav.VesselNavEnv(spec=spec, normalize=True, reward_scale=2e-4)
+    # float64: the simulator's values, so that the division can be checked exactly.
+    raw = endonav.VesselNavEnv(spec=spec, dtype=np.float64)
+    scaled = endonav.VesselNavEnv(spec=spec, normalize=True, reward_scale=2e-4, dtype=np.float64)
     o, _ = raw.reset(seed=5)
     n, _ = scaled.reset(seed=5)
     assert np.array_equal(n, o / endonav.OBSERVATION_SCALE)
+    # float32 (the default): the float64 quotient, rounded once.
+    n32, _ = endonav.VesselNavEnv(spec=spec, normalize=True).reset(seed=5)
+    assert n32.dtype == np.float32 and np.array_equal(n32, (o / endonav.OBSERVATION_SCALE).astype(np.float32))
     rng = np.random.default_rng(2)
     for a in rng.uniform(-0.3, 0.3, size=(50, 3)):
         o, r, te, tr, info = raw.step(a)
