@@ -70,6 +70,20 @@ struct Vertex {
     extent: Matrix3<Real>,
 }
 
+impl Vertex {
+    /// Whether this vertex's support can reach a point within `m` \[m\] of `p` (a vertex
+    /// for which it is false has zero weight everywhere in that ball).
+    #[inline(always)]
+    fn may_weigh_within(&self, p: &Vec3, m: Real) -> bool {
+        let d = p - self.v;
+        let h = self.n.dot(&d);
+        let s = d - self.n * h;
+        // ‖s′‖_M ≤ ‖s‖_M + m √λ_max(M) = ‖s‖_M + m / minor for |p′ − p| ≤ m.
+        let grow = 1.0 + m / self.minor.max(Real::MIN_POSITIVE);
+        h.abs() < self.reach + m && s.dot(&(self.m * s)) < grow * grow
+    }
+}
+
 /// The short list's radius as a fraction of the list's margin \[-\]: a robot resting or
 /// sliding on the wall blends only the few vertices that can weigh within this radius, and
 /// refilters them from the cached list when it moves farther.
@@ -410,12 +424,7 @@ impl SmoothWall {
         cache.hot_anchor = *p;
         let m = self.short;
         for &i in &cache.smooth {
-            let x = &self.vertices[i as usize];
-            let d = p - x.v;
-            let h = x.n.dot(&d);
-            let s = d - x.n * h;
-            let grow = 1.0 + m / x.minor.max(Real::MIN_POSITIVE);
-            if h.abs() < x.reach + m && s.dot(&(x.m * s)) < grow * grow {
+            if self.vertices[i as usize].may_weigh_within(p, m) {
                 cache.hot.push(i);
             }
         }
@@ -441,13 +450,7 @@ impl SmoothWall {
             to_parry(&(p + Vec3::repeat(m))),
         );
         for i in bvh.intersect_aabb(&aabb) {
-            let x = &self.vertices[i as usize];
-            let d = p - x.v;
-            let h = x.n.dot(&d);
-            let s = d - x.n * h;
-            // ‖s′‖_M ≤ ‖s‖_M + m √λ_max(M) = ‖s‖_M + m / minor for |p′ − p| ≤ m.
-            let grow = 1.0 + m / x.minor.max(Real::MIN_POSITIVE);
-            if h.abs() < x.reach + m && s.dot(&(x.m * s)) < grow * grow {
+            if self.vertices[i as usize].may_weigh_within(p, m) {
                 cache.smooth.push(i);
             }
         }
