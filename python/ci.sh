@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The Python package: install its test dependencies from PyPI, build and install it
 # (`pip install ./python`, maturin + pyo3), build the `endonav` CLI the tests compare
-# against (with the `onnx` feature: the ONNX-policy tests run it; without the panel), run
-# pytest. Works from a fresh clone with the Rust toolchain and CPython >= 3.9 + pip.
+# against (the default features and `onnx`: the ONNX-policy tests run it), run pytest.
+# Works from a fresh clone with the Rust toolchain and CPython >= 3.9 + pip.
 #
 #   bash python/ci.sh            # from the repository root (or anywhere)
 #
@@ -21,7 +21,7 @@ if [ -n "${ENDONAV_PY_PROFILE:-}" ]; then
 fi
 "$PY" -m pip install --quiet --disable-pip-version-check "$root/python"
 
-cargo build --quiet --no-default-features --features cli,onnx --bin endonav \
+cargo build --quiet --features onnx --bin endonav \
     --manifest-path "$root/Cargo.toml"
 target_dir="$(cargo metadata --format-version 1 --no-deps --manifest-path "$root/Cargo.toml" \
     | "$PY" -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')"

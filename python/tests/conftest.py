@@ -17,7 +17,7 @@ def _cli_path() -> str:
         return env
     # Build the binary of this checkout (debug profile; CARGO_TARGET_DIR is respected).
     subprocess.run(
-        ["cargo", "build", "--quiet", "--no-default-features", "--features", "cli,onnx", "--bin", "endonav", "--manifest-path", str(REPO / "Cargo.toml")],
+        ["cargo", "build", "--quiet", "--features", "onnx", "--bin", "endonav", "--manifest-path", str(REPO / "Cargo.toml")],
         check=True,
     )
     meta = subprocess.run(
