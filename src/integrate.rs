@@ -209,9 +209,10 @@ trait StageMagnet {
         self.force(p)
     }
 
-    /// The force at a sub-step's end `p` \[N\], keeping what the next step can reuse in `data`.
+    /// The force at a sub-step's end `p` \[N\]; at the step's end (`last`), keeping what the
+    /// next step can reuse in `data`.
     #[inline(always)]
-    fn end_force(&self, p: &Vec3, _data: &mut Data) -> Vec3 {
+    fn end_force(&self, p: &Vec3, _data: &mut Data, _last: bool) -> Vec3 {
         self.force(p)
     }
 }
@@ -239,8 +240,12 @@ struct CoilMagnet<'a> {
 impl StageMagnet for CoilMagnet<'_> {
     const ON: bool = true;
     #[inline(always)]
-    fn end_force(&self, p: &Vec3, data: &mut Data) -> Vec3 {
-        // The coils' fields per ampere, kept for the next step's start (same position).
+    fn end_force(&self, p: &Vec3, data: &mut Data, last: bool) -> Vec3 {
+        if !last {
+            return self.force(p);
+        }
+        // The coils' fields per ampere, kept for the next step's start (same position); their
+        // sum is `force`'s to the bit (the same terms added in the same order).
         let q = p + self.drive.origin;
         self.drive.system.unit_fields_into(&q, &mut data.coil_units);
         data.coil_units_at = *p;
@@ -670,7 +675,7 @@ fn advance_with<const ALL_LAWS: bool, M: StageMagnet>(
         );
         if M::ON {
             let p = data.position;
-            data.forces[Law::Magnetic] = magnet.end_force(&p, data);
+            data.forces[Law::Magnetic] = magnet.end_force(&p, data, i + 1 == n);
             data.forces.total = data.forces.sum();
         }
         k1 = data.forces.total;
