@@ -67,11 +67,7 @@ pub fn f32_array(shape: &[usize], data: &[f32]) -> Vec<u8> {
 
 /// A float64 vector.
 pub fn f64_array(data: &[f64]) -> Vec<u8> {
-    let mut out = header(Dtype::F64, &[data.len()]);
-    for v in data {
-        out.extend_from_slice(&v.to_le_bytes());
-    }
-    out
+    f64_matrix(&[data.len()], data)
 }
 
 /// A float64 array of `shape` (row-major).
