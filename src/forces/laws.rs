@@ -185,7 +185,7 @@ impl ForceLaws {
     }
 
     /// Whether the robot has a rotational state: with the friction or the near-wall
-    /// resistance on (both act after each sub-step, see `integrate.rs`).
+    /// resistance on (both act after each sub-step, see `integrate/wall_step.rs`).
     #[inline(always)]
     pub fn rotates(&self) -> bool {
         self.friction.is_on() || self.lubrication.is_on() || self.wet_impact.is_on()
