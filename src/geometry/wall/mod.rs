@@ -14,6 +14,7 @@ mod jets;
 mod query;
 mod sample;
 mod smooth;
+mod support_grid;
 mod triangle;
 mod vessel_mesh;
 

@@ -19,17 +19,15 @@
 //! Each query blends the vertices whose support holds p. A per-robot list in the
 //! [`WallCache`] holds every vertex whose support comes within `margin` of the point where the
 //! list was built (hᵢ and sᵢ are 1-Lipschitz in p, so the list is exact while p stays within
-//! `margin` of it); a BVH over the supports' boxes rebuilds it. The blend runs over a short
+//! `margin` of it); a grid of the supports' boxes rebuilds it (`geometry::wall::support_grid`). The blend runs over a short
 //! list filtered from it by the same bound for a radius [`SHORT`] × `margin`, so that a robot
 //! resting or sliding on the wall blends only the vertices that can weigh where it is.
-
-use parry3d_f64::bounding_volume::Aabb;
-use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::geometry::wall::cache::WallCache;
 use crate::geometry::wall::jets::{Jet, fit_jets};
 use crate::geometry::wall::sample::WallSample;
-use crate::math::{MIN_VAL, Real, Vec3, to_parry};
+use crate::geometry::wall::support_grid::SupportGrid;
+use crate::math::{MIN_VAL, Real, Vec3};
 use nalgebra::Matrix3;
 
 /// Support radius of a vertex's weight as a multiple of its longest edge \[-\]: every point of
@@ -71,6 +69,57 @@ struct Vertex {
 }
 
 impl Vertex {
+    /// The box around the support \[m\]: its ellipse on the tangent plane, ±`reach` along n
+    /// (a point for a vertex without edges).
+    fn support_box(&self) -> (Vec3, Vec3) {
+        let ext = Vec3::from_fn(|k, _| {
+            self.reach * self.n[k].abs() + self.extent[(k, k)].max(0.0).sqrt()
+        });
+        let ext = if self.sigma > 0.0 { ext } else { Vec3::zeros() };
+        (self.v - ext, self.v + ext)
+    }
+}
+
+/// What the lists' filter reads of a vertex, packed (the filter runs over tens of vertices
+/// per list rebuild).
+#[derive(Clone, Copy, Debug)]
+struct Near {
+    /// Position \[m\].
+    v: Vec3,
+    /// Unit normal \[-\].
+    n: Vec3,
+    /// The support metric M's upper triangle (xx, xy, xz, yy, yz, zz) \[1/m²\].
+    m: [Real; 6],
+    /// The support's height `reach` \[m\].
+    reach: Real,
+    /// 1 / the support ellipse's smallest semi-axis, rounded up \[1/m\].
+    inv_minor: Real,
+}
+
+/// Relative slack of [`Near::may_weigh_within`]'s bound over rounding: its list is a superset
+/// of the list by the exact bound, and a vertex it keeps beyond that has zero weight at every
+/// point the list serves (so the blend skips it) \[-\].
+const ROUNDING: Real = 1e-12;
+
+impl Near {
+    fn of(x: &Vertex) -> Self {
+        let m = &x.m;
+        Self {
+            v: x.v,
+            n: x.n,
+            m: [
+                m[(0, 0)],
+                m[(0, 1)],
+                m[(0, 2)],
+                m[(1, 1)],
+                m[(1, 2)],
+                m[(2, 2)],
+            ],
+            reach: x.reach,
+            inv_minor: (1.0 + ROUNDING) / x.minor.max(Real::MIN_POSITIVE),
+        }
+    }
+
     /// Whether this vertex's support can reach a point within `m` \[m\] of `p` (a vertex
     /// for which it is false has zero weight everywhere in that ball).
     #[inline(always)]
@@ -79,8 +128,13 @@ impl Vertex {
         let h = self.n.dot(&d);
         let s = d - self.n * h;
         // ‖s′‖_M ≤ ‖s‖_M + m √λ_max(M) = ‖s‖_M + m / minor for |p′ − p| ≤ m.
-        let grow = 1.0 + m / self.minor.max(Real::MIN_POSITIVE);
-        h.abs() < self.reach + m && s.dot(&(self.m * s)) < grow * grow
+        let grow = 1.0 + m * self.inv_minor;
+        let [xx, xy, xz, yy, yz, zz] = self.m;
+        let q = s.x * s.x * xx
+            + s.y * s.y * yy
+            + s.z * s.z * zz
+            + 2.0 * (s.x * s.y * xy + s.x * s.z * xz + s.y * s.z * yz);
+        h.abs() < (self.reach + m) * (1.0 + ROUNDING) && q < grow * grow * (1.0 + ROUNDING)
     }
 }
 
@@ -89,11 +143,20 @@ impl Vertex {
 /// refilters them from the cached list when it moves farther.
 pub(crate) const SHORT: Real = 0.25;
 
+/// The support grid's cell edge as a multiple of the list margin \[-\].
+const CELL: Real = 2.0;
+
 /// The smooth wall of one mesh.
 #[derive(Clone)]
 pub struct SmoothWall {
     vertices: Vec<Vertex>,
-    bvh: Option<Bvh>,
+    /// Whether a query that must rebuild its vertex list first tries the facets' far proof
+    /// (see [`far_proofs`](Self::far_proofs)).
+    far_proofs: bool,
+    /// The vertices as the lists' filter reads them (built with the band).
+    near: Vec<Near>,
+    /// Every vertex whose support box comes within `margin` of a cell, by cell.
+    grid: SupportGrid,
     /// How far a query may move from where its cached list was built \[m\].
     margin: Real,
     /// How far a query may move from where its short list was filtered (`SHORT` × `margin`)
@@ -230,7 +293,9 @@ impl SmoothWall {
             .collect();
         let mut wall = Self {
             vertices,
-            bvh: None,
+            far_proofs: true,
+            near: Vec::new(),
+            grid: SupportGrid::default(),
             margin: 0.0,
             short: 0.0,
             band: Real::NAN,
@@ -247,7 +312,7 @@ impl SmoothWall {
         self.band
     }
 
-    /// Rebuilds the height windows and the supports' BVH for `band` \[m\].
+    /// Rebuilds the height windows and the supports' grid for `band` \[m\].
     pub(crate) fn set_band(&mut self, band: Real) {
         if band == self.band || !band.is_finite() || band <= 0.0 {
             return;
@@ -258,7 +323,7 @@ impl SmoothWall {
         self.h1 = WINDOW.1 * band;
         let h1 = self.h1;
         let mut sigmas = Vec::with_capacity(self.vertices.len());
-        let boxes: Vec<Aabb> = self
+        let boxes: Vec<(Vec3, Vec3)> = self
             .vertices
             .iter_mut()
             .map(|x| {
@@ -266,17 +331,28 @@ impl SmoothWall {
                 if x.minor > 0.0 {
                     sigmas.push(x.minor);
                 }
-                // The support: its ellipse on the tangent plane, ±`reach` along n.
-                let ext =
-                    Vec3::from_fn(|k, _| x.reach * x.n[k].abs() + x.extent[(k, k)].max(0.0).sqrt());
-                let ext = if x.sigma > 0.0 { ext } else { Vec3::zeros() };
-                Aabb::new(to_parry(&(x.v - ext)), to_parry(&(x.v + ext)))
+                x.support_box()
             })
             .collect();
         sigmas.sort_unstable_by(Real::total_cmp);
         self.margin = 0.5 * sigmas.get(sigmas.len() / 2).copied().unwrap_or(0.0);
         self.short = SHORT * self.margin;
-        self.bvh = (!boxes.is_empty()).then(|| Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes));
+        let cell = if self.margin > 0.0 {
+            CELL * self.margin
+        } else {
+            boxes
+                .iter()
+                .map(|(a, b)| (b - a).amax())
+                .fold(0.0, Real::max)
+                .max(1e-9)
+        };
+        self.near = self.vertices.iter().map(Near::of).collect();
+        // A cell keeps the vertices whose support comes within its half-diagonal plus the
+        // margin of its centre (the list filter's own bound, for that radius).
+        let near = &self.near;
+        self.grid = SupportGrid::build(&boxes, self.margin, cell, |v, c, r| {
+            near[v].may_weigh_within(c, r)
+        });
     }
 
     /// The smooth sample at `p`, or `None` where no vertex's support holds `p` (farther than
@@ -360,12 +436,26 @@ impl SmoothWall {
         self.slack
     }
 
+    /// Whether a query that must rebuild its vertex list first tries the facets' far proof
+    /// (`VesselMesh::query_within`): on for the wall as built, whose robot flies far from
+    /// the wall and is then answered from the facets' far levels alone; off once
+    /// narrowed (`narrow`), since its callers (the red cells not proven inside the
+    /// centerline's inscribed tube) are mostly near the wall, where the proof fails after
+    /// building a facet candidate list. Either way the answer allows the same conclusions:
+    /// a far sample, or an exact one beyond the same reach.
+    #[inline]
+    pub fn far_proofs(&self) -> bool {
+        self.far_proofs
+    }
+
     /// Narrows the band to `band` \[m\] (below the current one) for callers that need the
-    /// wall only near it, keeping the slack of far proofs. The field is unchanged wherever
+    /// wall only near it, keeping the slack of far proofs and turning the far proofs before
+    /// list rebuilds off ([`far_proofs`](Self::far_proofs)). The field is unchanged wherever
     /// every vertex blended there predicts |fᵢ| ≤ 1.2 × `band` (full window weight in both);
-    /// the supports' BVH gets thinner boxes, so that rebuilding a list costs less.
+    /// the supports' grid gets thinner boxes, so that rebuilding a list costs less.
     pub(crate) fn narrow(&mut self, band: Real) {
         if band < self.band {
+            self.far_proofs = false;
             let slack = self.slack;
             self.set_band(band);
             self.slack = slack.max(self.slack);
@@ -424,7 +514,7 @@ impl SmoothWall {
         cache.hot_anchor = *p;
         let m = self.short;
         for &i in &cache.smooth {
-            if self.vertices[i as usize].may_weigh_within(p, m) {
+            if self.near[i as usize].may_weigh_within(p, m) {
                 cache.hot.push(i);
             }
         }
@@ -437,24 +527,17 @@ impl SmoothWall {
         cache.smooth_anchor = *p;
         // The short list was filtered from the old list.
         cache.hot_anchor = Vec3::repeat(Real::NAN);
-        let Some(bvh) = &self.bvh else {
-            return;
-        };
         if !crate::math::is_finite(p) {
             cache.smooth_anchor = Vec3::repeat(Real::NAN);
             return;
         }
         let m = self.margin;
-        let aabb = Aabb::new(
-            to_parry(&(p - Vec3::repeat(m))),
-            to_parry(&(p + Vec3::repeat(m))),
-        );
-        for i in bvh.intersect_aabb(&aabb) {
-            if self.vertices[i as usize].may_weigh_within(p, m) {
+        // The cell's vertices are ascending: so is the list.
+        for &i in self.grid.cell_of(p) {
+            if self.near[i as usize].may_weigh_within(p, m) {
                 cache.smooth.push(i);
             }
         }
-        cache.smooth.sort_unstable();
     }
 
     /// The local scales of the error bound at `p` (`docs/meshes.md`), over the vertices
@@ -535,5 +618,55 @@ mod tests {
         }
         assert_eq!(window(3.0, h0, h1).0, 0.0);
         assert_eq!(window(1.0, h0, h1).0, 1.0);
+    }
+
+    /// A rebuilt list (one cell of the supports' grid, filtered) holds, ascending, every
+    /// vertex whose support can come within `margin` of the point (support box within
+    /// `margin` of it, and the filter's bound: what a box query of all the supports, then the
+    /// filter, lists), and only vertices that pass the filter's bound; on the shipped
+    /// marching-tetrahedra bifurcation, at points in the lumen, near the wall and outside it,
+    /// with the band as built and narrowed.
+    #[test]
+    fn a_rebuilt_list_holds_every_vertex_that_can_weigh_within_the_margin() {
+        use rand::{Rng, SeedableRng};
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/bifurcation.stl");
+        let mut mesh = crate::geometry::wall::VesselMesh::load(
+            std::path::Path::new(path),
+            crate::spec::Units::M,
+        )
+        .unwrap();
+        mesh.set_smooth(5e-4);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        for band in [5e-4, 2e-4] {
+            mesh.narrow_smooth(band);
+            let wall = mesh.smooth().unwrap();
+            assert_eq!(wall.far_proofs(), band == 5e-4);
+            let mut listed = 0;
+            for _ in 0..3_000 {
+                let v = wall.vertices[rng.random_range(0..wall.vertices.len())];
+                let p = v.v
+                    + v.n * rng.random_range(-4e-4..1.5e-3)
+                    + Vec3::from_fn(|_, _| rng.random_range(-3e-4..3e-4));
+                let mut cache = WallCache::default();
+                wall.collect(&p, &mut cache);
+                let m = wall.margin;
+                let bound = |i: u32| wall.near[i as usize].may_weigh_within(&p, m);
+                let boxed = |i: u32| {
+                    let (lo, hi) = wall.vertices[i as usize].support_box();
+                    (0..3).all(|k| p[k] + m >= lo[k] && p[k] - m <= hi[k])
+                };
+                let needed: Vec<u32> = (0..wall.near.len() as u32)
+                    .filter(|&i| boxed(i) && bound(i))
+                    .collect();
+                let list = &cache.smooth;
+                assert!(list.windows(2).all(|w| w[0] < w[1]), "{p:?}");
+                assert!(list.iter().all(|&i| bound(i)), "{p:?}");
+                for i in &needed {
+                    assert!(list.contains(i), "{p:?}: vertex {i} missing");
+                }
+                listed += needed.len();
+            }
+            assert!(listed > 3_000 * 5, "{listed}");
+        }
     }
 }

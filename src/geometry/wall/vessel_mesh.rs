@@ -650,8 +650,9 @@ impl Wall for VesselMesh {
             // last exact distance) may prove the wall beyond the caller's reach plus the
             // smooth wall's largest distance from the facets: a far sample, as on the facet
             // wall.
-            // (Not when the last smooth sample proves the wall near: no far proof can hold.)
-            if smooth.needs_list(p, cache) && !smooth.near(p, reach, cache) {
+            // (Not when the last smooth sample proves the wall near: no far proof can hold;
+            // nor on a narrowed wall, whose callers query near the wall: SmoothWall::far_proofs.)
+            if smooth.far_proofs() && smooth.needs_list(p, cache) && !smooth.near(p, reach, cache) {
                 let f = self.query_facets_within(p, reach + smooth.slack(), cache);
                 if f.far {
                     return f;
