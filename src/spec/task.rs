@@ -41,7 +41,9 @@ pub struct TaskSpec {
     pub target_radius: f64,
     /// Time limit \[s\]; the episode is truncated when it is reached.
     pub duration: f64,
-    /// Random starts and targets keep at least this distance from branch ends \[m\].
+    /// Random starts and targets keep at least this distance from branch ends, or a quarter
+    /// of the branch's length where that is less (a branch shorter than four margins keeps
+    /// its middle half) \[m\].
     pub random_margin: f64,
     /// A random target keeps at least this straight-line distance from the start \[m\]
     /// (unset: 4 × `target_radius`).
