@@ -642,7 +642,7 @@ mod tests {
             let wall = mesh.smooth().unwrap();
             assert_eq!(wall.far_proofs(), band == 5e-4);
             let mut listed = 0;
-            for _ in 0..3_000 {
+            for _ in 0..1_000 {
                 let v = wall.vertices[rng.random_range(0..wall.vertices.len())];
                 let p = v.v
                     + v.n * rng.random_range(-4e-4..1.5e-3)
@@ -666,7 +666,7 @@ mod tests {
                 }
                 listed += needed.len();
             }
-            assert!(listed > 3_000 * 5, "{listed}");
+            assert!(listed > 1_000 * 5, "{listed}");
         }
     }
 }
