@@ -19,9 +19,10 @@
 //! Each query blends the vertices whose support holds p. A per-robot list in the
 //! [`WallCache`] holds every vertex whose support comes within `margin` of the point where the
 //! list was built (hᵢ and sᵢ are 1-Lipschitz in p, so the list is exact while p stays within
-//! `margin` of it); a grid of the supports' boxes rebuilds it (`geometry::wall::support_grid`). The blend runs over a short
-//! list filtered from it by the same bound for a radius [`SHORT`] × `margin`, so that a robot
-//! resting or sliding on the wall blends only the vertices that can weigh where it is.
+//! `margin` of it); one cell of a grid over the supports (`geometry::wall::support_grid`)
+//! rebuilds it. The blend runs over a short list filtered from it by the same bound for a
+//! radius [`SHORT`] × `margin`, so that a robot resting or sliding on the wall blends only the
+//! vertices that can weigh where it is.
 
 use crate::geometry::wall::cache::WallCache;
 use crate::geometry::wall::jets::{Jet, fit_jets};

@@ -41,9 +41,9 @@ impl SupportGrid {
     /// The grid of the boxes `boxes` (lower and upper corners \[m\], one per vertex, in
     /// vertex order) grown by `grow` \[m\] on every side, with cells of edge `cell` \[m\] or
     /// larger (doubled until the grid fits its keys, at most [`MAX_TESTS_PER_BOX`] box–cell
-    /// overlaps and [`MAX_PER_BOX`] entries per box on average). A cell lists box `v` only if `keep(v, c, r)`, which must
-    /// be true whenever some point within `r` \[m\] of `c` (the cell's centre and its
-    /// half-diagonal plus `grow`) needs `v` in its list.
+    /// overlaps and [`MAX_PER_BOX`] entries per box on average). A cell lists box `v` only
+    /// if `keep(v, c, r)`, which must be true whenever some point within `r` \[m\] of `c`
+    /// (the cell's centre, and its half-diagonal plus `grow`) needs `v` in its list.
     pub(crate) fn build(
         boxes: &[(Vec3, Vec3)],
         grow: Real,
