@@ -436,6 +436,11 @@ fn bench_anatomy_prints_mesh_and_tube_steps_per_second_as_json() {
     assert_eq!(rows[0]["name"], "lateral");
     assert!(rows[0]["anatomy_steps_per_second"].as_f64().unwrap() > 0.0);
     assert!(rows[0]["tube_steps_per_second"].as_f64().unwrap() > 0.0);
+    // Every step takes at least one sub-step (src/integrate/substeps.rs: 1 in free flight).
+    for key in ["anatomy_substeps_per_step", "tube_substeps_per_step"] {
+        let n = rows[0][key].as_f64().unwrap();
+        assert!(n.is_finite() && n >= 1.0, "{key} = {n}");
+    }
     // Bad input: exit code 2, nothing on stdout.
     let bad = crate::common::run_in(dir.path(), &["bench", "--anatomy", "missing.stl"]);
     assert_eq!(bad.status.code(), Some(2));

@@ -161,30 +161,38 @@ fn anatomy_bench(
         let mut mesh = Simulation::new(&mesh_spec)?;
         let mut tube = Simulation::new(&tube_spec)?;
         let dt = mesh.model().dt();
-        let m = measure(&mut mesh, &mesh_spec, args.seconds, || Ok(Box::new(())))?;
-        let t = measure(&mut tube, &tube_spec, args.seconds, || Ok(Box::new(())))?;
+        let (m, m_sub) = measure_substeps(&mut mesh, &mesh_spec, args.seconds)?;
+        let (t, t_sub) = measure_substeps(&mut tube, &tube_spec, args.seconds)?;
         if args.json {
             rows.push(serde_json::json!({
                 "name": s.name,
                 "anatomy_steps_per_second": m,
                 "tube_steps_per_second": t,
+                "anatomy_substeps_per_step": m_sub,
+                "tube_substeps_per_step": t_sub,
             }));
         } else {
             // The header with the first row: a file that fails to load prints nothing.
             if rows.is_empty() {
                 println!(
-                    "{:<11} {:>16} {:>16} {:>12} {:>14}",
-                    "scenario", "mesh steps/s", "tube steps/s", "tube/mesh", "mesh x real"
+                    "{:<11} {:>16} {:>16} {:>12} {:>14} {:>14}",
+                    "scenario",
+                    "mesh steps/s",
+                    "tube steps/s",
+                    "tube/mesh",
+                    "mesh x real",
+                    "sub-steps m/t"
                 );
                 rows.push(serde_json::Value::Null);
             }
             println!(
-                "{:<11} {:>16.0} {:>16.0} {:>12.2} {:>14.1}",
+                "{:<11} {:>16.0} {:>16.0} {:>12.2} {:>14.1} {:>14}",
                 s.name,
                 m,
                 t,
                 t / m,
-                m * dt
+                m * dt,
+                format!("{m_sub:.2}/{t_sub:.2}")
             );
         }
     }
@@ -195,6 +203,27 @@ fn anatomy_bench(
         );
     }
     Ok(())
+}
+
+/// Steps/s of back-to-back episodes without output for at least `seconds`, and the mean
+/// number of integrator sub-steps per step over them (contact impacts resolved finely).
+fn measure_substeps(
+    sim: &mut Simulation,
+    spec: &endonav::Spec,
+    seconds: f64,
+) -> anyhow::Result<(f64, f64)> {
+    let start = Instant::now();
+    let (mut steps, mut substeps) = (0u64, 0u64);
+    let mut seed = 0;
+    while start.elapsed().as_secs_f64() < seconds {
+        let mut controller = endonav::control::Scripted::from_spec(&spec.controller);
+        let r = run_episode(sim, &mut controller, seed, &mut ())?;
+        steps += r.steps;
+        substeps += sim.data().total_substeps;
+        seed += 1;
+    }
+    let rate = steps as f64 / start.elapsed().as_secs_f64();
+    Ok((rate, substeps as f64 / steps.max(1) as f64))
 }
 
 fn measure(
