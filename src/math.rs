@@ -42,6 +42,19 @@ pub fn rotate(q: &parry3d_f64::math::Rotation, v: &Vec3) -> Vec3 {
     from_parry(*q * to_parry(v))
 }
 
+/// The upper triangle of a symmetric matrix, diagonal first: (xx, yy, zz, xy, xz, yz).
+#[inline(always)]
+pub fn upper_triangle(m: &Mat3) -> [Real; 6] {
+    [
+        m[(0, 0)],
+        m[(1, 1)],
+        m[(2, 2)],
+        m[(0, 1)],
+        m[(0, 2)],
+        m[(1, 2)],
+    ]
+}
+
 /// A vector with every component finite.
 #[inline]
 pub fn is_finite(v: &Vec3) -> bool {

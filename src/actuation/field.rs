@@ -90,17 +90,9 @@ impl From<&Field> for SymField {
     /// The upper triangle of `f`'s gradient (the lower one is its mirror).
     #[inline(always)]
     fn from(f: &Field) -> Self {
-        let g = &f.g;
         Self {
             b: [f.b.x, f.b.y, f.b.z],
-            g: [
-                g[(0, 0)],
-                g[(1, 1)],
-                g[(2, 2)],
-                g[(0, 1)],
-                g[(0, 2)],
-                g[(1, 2)],
-            ],
+            g: crate::math::upper_triangle(&f.g),
         }
     }
 }

@@ -101,13 +101,13 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         };
         let mut sim = Simulation::new(&spec)?;
         let dt = sim.model().dt();
-        let bare = measure(&mut sim, &spec, args.seconds, || Ok(Box::new(())))?;
+        let (bare, _) = measure(&mut sim, &spec, args.seconds, || Ok(Box::new(())))?;
         // A new file per episode, as `run` and `batch` write them (re-truncating one file
         // would time the file system freeing its blocks instead); removed after each scenario.
         let scenario_dir = dir.join(s.name);
         std::fs::create_dir_all(&scenario_dir)?;
         let mut episode = 0u64;
-        let written = measure(&mut sim, &spec, args.seconds, || {
+        let (written, _) = measure(&mut sim, &spec, args.seconds, || {
             episode += 1;
             let path = scenario_dir.join(format!("{episode}.csv"));
             let f = std::io::BufWriter::with_capacity(1 << 20, std::fs::File::create(&path)?);
@@ -161,8 +161,8 @@ fn anatomy_bench(
         let mut mesh = Simulation::new(&mesh_spec)?;
         let mut tube = Simulation::new(&tube_spec)?;
         let dt = mesh.model().dt();
-        let (m, m_sub) = measure_substeps(&mut mesh, &mesh_spec, args.seconds)?;
-        let (t, t_sub) = measure_substeps(&mut tube, &tube_spec, args.seconds)?;
+        let (m, m_sub) = measure(&mut mesh, &mesh_spec, args.seconds, || Ok(Box::new(())))?;
+        let (t, t_sub) = measure(&mut tube, &tube_spec, args.seconds, || Ok(Box::new(())))?;
         if args.json {
             rows.push(serde_json::json!({
                 "name": s.name,
@@ -205,44 +205,27 @@ fn anatomy_bench(
     Ok(())
 }
 
-/// Steps/s of back-to-back episodes without output for at least `seconds`, and the mean
-/// number of integrator sub-steps per step over them (contact impacts resolved finely).
-fn measure_substeps(
+/// Steps/s of back-to-back episodes (each observed by a new `sink`) for at least `seconds`,
+/// and the mean number of integrator sub-steps per step over them.
+fn measure(
     sim: &mut Simulation,
     spec: &endonav::Spec,
     seconds: f64,
+    mut sink: impl FnMut() -> anyhow::Result<Box<dyn Observer>>,
 ) -> anyhow::Result<(f64, f64)> {
     let start = Instant::now();
     let (mut steps, mut substeps) = (0u64, 0u64);
     let mut seed = 0;
     while start.elapsed().as_secs_f64() < seconds {
         let mut controller = endonav::control::Scripted::from_spec(&spec.controller);
-        let r = run_episode(sim, &mut controller, seed, &mut ())?;
+        let mut s = sink()?;
+        let r = run_episode(sim, &mut controller, seed, s.as_mut())?;
         steps += r.steps;
         substeps += sim.data().total_substeps;
         seed += 1;
     }
     let rate = steps as f64 / start.elapsed().as_secs_f64();
     Ok((rate, substeps as f64 / steps.max(1) as f64))
-}
-
-fn measure(
-    sim: &mut Simulation,
-    spec: &endonav::Spec,
-    seconds: f64,
-    mut sink: impl FnMut() -> anyhow::Result<Box<dyn Observer>>,
-) -> anyhow::Result<f64> {
-    let start = Instant::now();
-    let mut steps = 0u64;
-    let mut seed = 0;
-    while start.elapsed().as_secs_f64() < seconds {
-        let mut controller = endonav::control::Scripted::from_spec(&spec.controller);
-        let mut s = sink()?;
-        let r = run_episode(sim, &mut controller, seed, s.as_mut())?;
-        steps += r.steps;
-        seed += 1;
-    }
-    Ok(steps as f64 / start.elapsed().as_secs_f64())
 }
 
 fn tempfile_dir() -> anyhow::Result<std::path::PathBuf> {

@@ -89,7 +89,7 @@ struct Near {
     v: Vec3,
     /// Unit normal \[-\].
     n: Vec3,
-    /// The support metric M's upper triangle (xx, xy, xz, yy, yz, zz) \[1/m²\].
+    /// The support metric M's upper triangle (xx, yy, zz, xy, xz, yz) \[1/m²\].
     m: [Real; 6],
     /// The support's height `reach` \[m\].
     reach: Real,
@@ -104,18 +104,10 @@ const ROUNDING: Real = 1e-12;
 
 impl Near {
     fn of(x: &Vertex) -> Self {
-        let m = &x.m;
         Self {
             v: x.v,
             n: x.n,
-            m: [
-                m[(0, 0)],
-                m[(0, 1)],
-                m[(0, 2)],
-                m[(1, 1)],
-                m[(1, 2)],
-                m[(2, 2)],
-            ],
+            m: crate::math::upper_triangle(&x.m),
             reach: x.reach,
             inv_minor: (1.0 + ROUNDING) / x.minor.max(Real::MIN_POSITIVE),
         }
@@ -130,7 +122,7 @@ impl Near {
         let s = d - self.n * h;
         // ‖s′‖_M ≤ ‖s‖_M + m √λ_max(M) = ‖s‖_M + m / minor for |p′ − p| ≤ m.
         let grow = 1.0 + m * self.inv_minor;
-        let [xx, xy, xz, yy, yz, zz] = self.m;
+        let [xx, yy, zz, xy, xz, yz] = self.m;
         let q = s.x * s.x * xx
             + s.y * s.y * yy
             + s.z * s.z * zz
@@ -442,8 +434,10 @@ impl SmoothWall {
     /// the wall and is then answered from the facets' far levels alone; off once
     /// narrowed (`narrow`), since its callers (the red cells not proven inside the
     /// centerline's inscribed tube) are mostly near the wall, where the proof fails after
-    /// building a facet candidate list. Either way the answer allows the same conclusions:
-    /// a far sample, or an exact one beyond the same reach.
+    /// building a facet candidate list. Without it they get the smooth wall's own sample,
+    /// which leads to the same decisions wherever the facets lie within the far proofs'
+    /// slack of the smooth wall, and follows the smooth wall where they do not (coarse
+    /// meshes: `docs/meshes.md`).
     #[inline]
     pub fn far_proofs(&self) -> bool {
         self.far_proofs
